@@ -1,0 +1,186 @@
+"""The bond graph: named elements, bonds ``[tail, head]`` and the parameters their laws use.
+
+A bond carries positive power from its tail to its head (docs/conventions.md §1). The graph knows
+nothing of files or causality; :meth:`BondGraph.problems` returns every structural problem at once.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from powerbond.errors import ModelError, Problem
+from powerbond.expr import Expr
+
+from .elements import LOCAL_NAMES, VARIABLES, Element, Kind, as_expr
+
+NAME_PATTERN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+RESERVED = frozenset({"t", "pi", "e", "f", "p", "q"})
+
+
+@dataclass(frozen=True)
+class Bond:
+    """Bond number ``index`` (0-based, in declaration order) from ``tail`` to ``head``."""
+
+    index: int
+    tail: str
+    head: str
+    line: int | None = None
+
+    def other(self, name: str) -> str:
+        return self.head if name == self.tail else self.tail
+
+    def sign_at(self, name: str) -> int:
+        """+1 where the bond points into ``name`` (its head), −1 where it leaves it."""
+        return 1 if name == self.head else -1
+
+    def __str__(self) -> str:
+        return f"bond {self.index + 1} [{self.tail}, {self.head}]"
+
+
+@dataclass
+class BondGraph:
+    """Elements by name (in order), bonds, and parameter definitions (expressions of each other)."""
+
+    name: str = "model"
+    elements: dict[str, Element] = field(default_factory=dict)
+    bonds: list[Bond] = field(default_factory=list)
+    parameters: dict[str, Expr] = field(default_factory=dict)
+    parameter_lines: dict[str, int] = field(default_factory=dict)
+
+    # -- building -----------------------------------------------------------------------
+    def add(self, element: Element) -> Element:
+        if element.name in self.elements:
+            raise ModelError(Problem("declared twice", f"element '{element.name}'", element.line))
+        self.elements[element.name] = element
+        return element
+
+    def connect(self, tail: str, head: str, *, line: int | None = None) -> Bond:
+        bond = Bond(len(self.bonds), str(tail), str(head), line)
+        self.bonds.append(bond)
+        return bond
+
+    def parameter(self, name: str, value, *, line: int | None = None) -> None:
+        self.parameters[name] = as_expr(value)
+        if line is not None:
+            self.parameter_lines[name] = line
+
+    # -- queries ------------------------------------------------------------------------
+    def bonds_of(self, name: str) -> list[Bond]:
+        return [bond for bond in self.bonds if name in (bond.tail, bond.head)]
+
+    def one_port_bond(self, name: str) -> Bond:
+        (bond,) = self.bonds_of(name)
+        return bond
+
+    def two_port_bonds(self, name: str) -> tuple[Bond, Bond]:
+        """The (in, out) bonds of a TF or GY: "in" ends at it, "out" leaves it."""
+        bonds = self.bonds_of(name)
+        incoming = [bond for bond in bonds if bond.head == name]
+        outgoing = [bond for bond in bonds if bond.tail == name]
+        return incoming[0], outgoing[0]
+
+    # -- validation ---------------------------------------------------------------------
+    def problems(self) -> list[Problem]:
+        """Every structural and naming problem: names, dangling bonds, port counts, law names."""
+        found: list[Problem] = []
+        for name, element in self.elements.items():
+            where = f"element '{name}'"
+            if not NAME_PATTERN.match(name):
+                found.append(Problem("a name is letters, digits and '_', not starting with a digit", where, element.line))
+            if name in RESERVED or name in self.parameters:
+                found.append(Problem(f"the name '{name}' is reserved or also a parameter", where, element.line))
+            found += [Problem(message, where, element.line) for message in element.problems()]
+        for name, line in ((n, self.parameter_lines.get(n)) for n in self.parameters):
+            if not NAME_PATTERN.match(name) or name in RESERVED:
+                found.append(Problem("not a valid parameter name (t, pi, e, f, p, q are reserved)", f"parameter '{name}'", line))
+        found += self._bond_problems()
+        found += self._port_problems()
+        found += self._name_problems()
+        return found
+
+    def check(self) -> None:
+        """Raise :class:`ModelError` with every problem, if there is any."""
+        problems = self.problems()
+        if problems:
+            raise ModelError(problems, source=self.name)
+
+    def _bond_problems(self) -> list[Problem]:
+        found = []
+        for bond in self.bonds:
+            for end in (bond.tail, bond.head):
+                if end not in self.elements:
+                    found.append(Problem(f"'{end}' is not an element", str(bond), bond.line))
+            if bond.tail == bond.head:
+                found.append(Problem("a bond cannot join an element to itself", str(bond), bond.line))
+        return found
+
+    def _port_problems(self) -> list[Problem]:
+        found = []
+        for name, element in self.elements.items():
+            bonds = [b for b in self.bonds_of(name) if b.tail in self.elements and b.head in self.elements]
+            where = f"element '{name}' ({element.kind.value})"
+            if element.kind.is_one_port and len(bonds) != 1:
+                found.append(Problem(f"a one-port element needs exactly one bond, it has {len(bonds)}", where, element.line))
+            elif element.kind.is_two_port:
+                ins = sum(1 for b in bonds if b.head == name)
+                outs = sum(1 for b in bonds if b.tail == name)
+                if (ins, outs) != (1, 1):
+                    found.append(Problem(
+                        f"a TF or GY needs exactly one bond ending at it and one leaving it, it has {ins} in and {outs} out",
+                        where, element.line))
+            elif element.kind.is_junction and len(bonds) < 2:
+                found.append(Problem(f"a junction needs at least two bonds, it has {len(bonds)}", where, element.line))
+        return found
+
+    def _name_problems(self) -> list[Problem]:
+        """Names used in laws and parameters must be parameters, ``t``, own variables or ``NAME.var``."""
+        found = []
+        for name, expr in self.parameters.items():
+            for used in sorted(expr.names()):
+                if used == "t" or "." in used:
+                    found.append(Problem(f"a parameter cannot depend on '{used}'", f"parameter '{name}'",
+                                         self.parameter_lines.get(name)))
+                elif used not in self.parameters:
+                    found.append(Problem(f"unknown name '{used}'", f"parameter '{name}'", self.parameter_lines.get(name)))
+        for element in self.elements.values():
+            local = LOCAL_NAMES.get(element.kind, frozenset())
+            for law_name, expr in element.laws.items():
+                where = f"element '{element.name}', {law_name}"
+                constant = law_name in ("p0", "q0")
+                for used in sorted(expr.names()):
+                    problem = self._name_problem(used, local=frozenset() if constant else local, constant=constant)
+                    if problem:
+                        found.append(Problem(problem, where, element.line))
+        return found
+
+    def _name_problem(self, used: str, *, local: frozenset[str], constant: bool) -> str | None:
+        if used in self.parameters or used in local:
+            return None
+        if used == "t":
+            return "an initial state cannot depend on t" if constant else None
+        if "." in used:
+            if constant:
+                return f"an initial state cannot depend on '{used}'"
+            owner, _, variable = used.rpartition(".")
+            if owner not in self.elements:
+                return f"'{owner}' in '{used}' is not an element"
+            kind = self.elements[owner].kind
+            allowed = VARIABLES[kind]
+            if variable not in allowed:
+                shown = ", ".join(f"{owner}.{v}" for v in sorted(allowed)) or "none"
+                return f"'{used}' is not a variable of a {kind.value} (available: {shown})"
+            return None
+        return f"unknown name '{used}'"
+
+    # -- identity -----------------------------------------------------------------------
+    def canonical(self) -> dict:
+        """A plain description of the structure and laws (parameter values excluded), for hashing."""
+        return {
+            "elements": [[e.name, e.kind.value, sorted((k, str(v)) for k, v in e.laws.items())] for e in self.elements.values()],
+            "bonds": [[b.tail, b.head] for b in self.bonds],
+            "parameters": list(self.parameters),
+        }
+
+
+__all__ = ["Bond", "BondGraph", "Kind"]
