@@ -1,0 +1,191 @@
+"""``CompiledSystem``: one interface over the C library and the generated-Python fallback.
+
+The system computes, for time ``t`` [s], states ``x`` and parameters ``p`` (model SI units),
+``f(t, x, p) = dx/dt``, the outputs ``y(t, x, p)``, the jacobian ``J = df/dx`` and the breakpoint
+times ``b(p)``; ``integrate_fixed`` runs a whole fixed-step integration in the backend. Each
+instance owns its work buffer (the implicit blocks' Newton warm starts), so use one instance per
+thread. This module does not import sympy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from powerbond.errors import SimulationError
+
+#: Bumped whenever the generated ABI or the cache layout changes (stale cache entries are ignored).
+FORMAT_VERSION = 1
+FIXED_METHODS = {"rk4": 0, "euler-si": 1}
+ERR_NONFINITE, ERR_SINGULAR, ERR_NOMEM, ERR_METHOD = -1, -2, -3, -4
+
+
+@dataclass
+class FixedStepRun:
+    """Result of :meth:`CompiledSystem.integrate_fixed`: rows ``[:n_written]`` of ``out_x``/``out_y`` are valid.
+
+    ``status`` 0 is success; otherwise ``fail_time`` is the time of ``fail_state``, the last finite state.
+    """
+
+    out_x: np.ndarray
+    out_y: np.ndarray
+    n_written: int
+    status: int
+    message: str
+    fail_time: float | None
+    fail_state: np.ndarray | None
+
+
+class CompiledSystem:
+    """A compiled program; see the module docstring. Built by ``compile_program``/``load_cached``."""
+
+    def __init__(self, meta: dict, impl):
+        self._meta = dict(meta)
+        self._impl = impl
+        self.backend: str = meta["backend"]
+        self.n_states: int = int(meta["n_states"])
+        self.n_outputs: int = int(meta["n_outputs"])
+        self.n_parameters: int = int(meta["n_parameters"])
+        self.state_names: tuple[str, ...] = tuple(meta["state_names"])
+        self.output_names: tuple[str, ...] = tuple(meta["output_names"])
+        self.parameter_names: tuple[str, ...] = tuple(meta["parameter_names"])
+        self.exact_jacobian: bool = bool(meta["exact_jacobian"])
+        self.block_labels: tuple[str, ...] = tuple(meta["block_labels"])
+        self.n_breakpoints: int = int(meta["n_breakpoints"])
+        self._work = np.zeros(max(int(meta["n_work"]), 1))
+
+    def __repr__(self) -> str:
+        return (f"CompiledSystem(backend={self.backend!r}, n_states={self.n_states}, "
+                f"n_outputs={self.n_outputs}, n_parameters={self.n_parameters})")
+
+    # -- helpers -----------------------------------------------------------------------------------
+    def _vec(self, v, n: int, what: str) -> np.ndarray:
+        a = np.ascontiguousarray(v, dtype=np.float64).reshape(-1)
+        if a.shape[0] != n:
+            raise ValueError(f"{what} has {a.shape[0]} entries, the system expects {n}")
+        return a
+
+    def reset_work(self) -> None:
+        """Forget the Newton warm starts (back to zeros)."""
+        self._work[:] = 0.0
+
+    def status_message(self, status: int) -> str:
+        """Human-readable meaning of a backend status code."""
+        if status == 0:
+            return "ok"
+        if status > 0:
+            label = self.block_labels[status - 1] if status - 1 < len(self.block_labels) else f"block {status - 1}"
+            return f"Newton iteration did not converge in implicit block {label!r}"
+        return {ERR_NONFINITE: "the state became non-finite (or |x| >= 1e150): the solution blew up",
+                ERR_SINGULAR: "the matrix I - h J of the semi-implicit Euler step is singular",
+                ERR_NOMEM: "out of memory",
+                ERR_METHOD: "unknown integration method"}.get(status, f"failure code {status}")
+
+    def _check(self, status: int, t: float) -> None:
+        if status:
+            raise SimulationError(self.status_message(status), time=float(t))
+
+    # -- evaluation --------------------------------------------------------------------------------
+    def rhs(self, t: float, x, p) -> np.ndarray:
+        """``dx/dt = f(t, x, p)``; raises ``SimulationError`` if an implicit block fails."""
+        dx = np.empty(self.n_states)
+        x, p = self._vec(x, self.n_states, "x"), self._vec(p, self.n_parameters, "p")
+        self._check(self._impl.rhs(float(t), x, p, dx, self._work), t)
+        return dx
+
+    def outputs(self, t: float, x, p) -> np.ndarray:
+        """The output signals ``y(t, x, p)``."""
+        y = np.empty(self.n_outputs)
+        x, p = self._vec(x, self.n_states, "x"), self._vec(p, self.n_parameters, "p")
+        self._check(self._impl.outputs(float(t), x, p, y, self._work), t)
+        return y
+
+    def jacobian(self, t: float, x, p) -> np.ndarray:
+        """``J[i, j] = d f_i / d x_j`` (exact if ``exact_jacobian`` else central differences)."""
+        J = np.empty(self.n_states * self.n_states)
+        x, p = self._vec(x, self.n_states, "x"), self._vec(p, self.n_parameters, "p")
+        self._check(self._impl.jacobian(float(t), x, p, J, self._work), t)
+        return J.reshape(self.n_states, self.n_states)
+
+    def breakpoints(self, p) -> np.ndarray:
+        """The breakpoint times for parameters ``p``, sorted (duplicates kept)."""
+        out = np.empty(max(self.n_breakpoints, 1))
+        n = self._impl.breakpoints(self._vec(p, self.n_parameters, "p"), out)
+        return np.sort(out[:n])
+
+    def integrate_fixed(self, method: str, stops, is_output, x0, p, dt: float) -> FixedStepRun:
+        """Fixed-step run over the sorted ``stops`` (``ceil(len/dt)`` equal steps between two stops).
+
+        ``method``: ``"rk4"`` (classic Runge–Kutta) or ``"euler-si"`` (x+ = x + h (I - hJ)^-1 f(x)).
+        Rows are written at stops flagged in ``is_output``. Never raises for a run-time failure.
+        """
+        code = FIXED_METHODS.get(method.lower())
+        if code is None:
+            raise ValueError(f"unknown fixed-step method {method!r}; choose one of {', '.join(FIXED_METHODS)}")
+        if not dt > 0 or not np.isfinite(dt):
+            raise ValueError(f"dt must be a positive number, got {dt!r}")
+        stops = np.ascontiguousarray(stops, dtype=np.float64).reshape(-1)
+        flags = np.ascontiguousarray(is_output, dtype=np.int32).reshape(-1)
+        if flags.shape != stops.shape:
+            raise ValueError("stops and is_output must have the same length")
+        if np.any(np.diff(stops) < 0):
+            raise ValueError("stops must be sorted")
+        n_rows = int(np.count_nonzero(flags))
+        x = self._vec(x0, self.n_states, "x0").copy()
+        p = self._vec(p, self.n_parameters, "p")
+        out_x = np.full((n_rows, self.n_states), np.nan)
+        out_y = np.full((n_rows, self.n_outputs), np.nan)
+        status, n_written, fail_t = self._impl.integrate(code, stops, flags, float(dt), x, p, self._work, out_x, out_y)
+        ok = status == 0
+        return FixedStepRun(out_x=out_x, out_y=out_y, n_written=int(n_written), status=int(status),
+                            message="ok" if ok else self.status_message(status),
+                            fail_time=None if ok else float(fail_t), fail_state=None if ok else x)
+
+
+class _CLibrary:
+    """The C backend: thin cffi ABI-mode calls on numpy buffers."""
+
+    def __init__(self, path: Path):
+        import cffi
+
+        from powerbond.codegen.cdef import CDEF
+
+        self._ffi = ffi = cffi.FFI()
+        ffi.cdef(CDEF)
+        self._lib = ffi.dlopen(str(path))
+        self._path = path
+
+    def _d(self, a: np.ndarray):
+        return self._ffi.from_buffer("double[]", a)
+
+    def rhs(self, t, x, p, dx, work):
+        return self._lib.pb_rhs(t, self._d(x), self._d(p), self._d(dx), self._d(work))
+
+    def outputs(self, t, x, p, y, work):
+        return self._lib.pb_outputs(t, self._d(x), self._d(p), self._d(y), self._d(work))
+
+    def jacobian(self, t, x, p, J, work):
+        return self._lib.pb_jacobian(t, self._d(x), self._d(p), self._d(J), self._d(work))
+
+    def breakpoints(self, p, out):
+        return self._lib.pb_breakpoints(self._d(p), self._d(out))
+
+    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y):
+        ffi = self._ffi
+        fail_t = ffi.new("double *")
+        n_written = ffi.new("int *")
+        status = self._lib.pb_integrate(code, len(stops), self._d(stops), ffi.from_buffer("int[]", flags), dt,
+                                        self._d(x), self._d(p), self._d(work), self._d(out_x), self._d(out_y),
+                                        fail_t, n_written)
+        return status, n_written[0], fail_t[0]
+
+
+def load_system(meta: dict, artifact: Path) -> CompiledSystem:
+    """A :class:`CompiledSystem` from cache metadata and its artifact (library or generated Python)."""
+    if meta["backend"] == "c":
+        return CompiledSystem(meta, _CLibrary(Path(artifact)))
+    from powerbond.codegen.pyruntime import PythonModule
+
+    return CompiledSystem(meta, PythonModule(Path(artifact).read_text(encoding="utf-8"), meta))

@@ -1,0 +1,243 @@
+"""Runtime of the Python backend (no sympy): helpers the generated source calls, damped Newton for
+implicit blocks, finite-difference jacobian and the fixed-step loops (RK4, semi-implicit Euler).
+
+It mirrors ``runtime.c`` step for step so both backends give the same trajectories. Arithmetic
+exceptions of the generated code (``math.sqrt(-1)``, overflow, division by zero) become NaN results,
+as IEEE arithmetic in C would give, so the integrators detect them as a blow-up.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from powerbond.codegen.compiled import ERR_METHOD, ERR_NONFINITE, ERR_SINGULAR
+
+NAN, INF = math.nan, math.inf
+STATE_LIMIT = 1e150
+NEWTON_MAXIT, NEWTON_RTOL, NEWTON_ATOL = 50, 1e-12, 1e-14
+ARITH_ERRORS = (ArithmeticError, ValueError)
+
+
+def _sign(v):
+    return 1.0 if v > 0.0 else (-1.0 if v < 0.0 else v)
+
+
+def _mod(a, b):
+    r = math.fmod(a, b)
+    if r != 0.0 and ((r < 0.0) != (b < 0.0)):
+        r += b
+    return r
+
+
+def _pow(a, b):
+    try:
+        return math.pow(a, b)
+    except OverflowError:
+        return INF
+    except ValueError:
+        return NAN
+
+
+def _fmin(a, b):
+    return b if a != a else (a if b != b else (a if a < b else b))
+
+
+def _fmax(a, b):
+    return b if a != a else (a if b != b else (a if a > b else b))
+
+
+def _floor(v):
+    return float(math.floor(v)) if math.isfinite(v) else v
+
+
+def _ceil(v):
+    return float(math.ceil(v)) if math.isfinite(v) else v
+
+
+def _heaviside(v, half):
+    return 1.0 if v > 0.0 else (0.0 if v < 0.0 else half)
+
+
+def _norm(r):
+    return math.sqrt(sum(v * v for v in r))
+
+
+def _eval(f, ctx, u, want_jac):
+    try:
+        return f(*ctx, u, want_jac)
+    except ARITH_ERRORS:
+        return [NAN] * len(u), None
+
+
+def _lu(A, reg):
+    """In-place LU with partial pivoting of a list-of-lists; pivots below ``reg`` become ±reg."""
+    n = len(A)
+    piv = list(range(n))
+    for k in range(n):
+        r = max(range(k, n), key=lambda i: abs(A[i][k]))
+        if abs(A[r][k]) <= abs(A[k][k]):
+            r = k
+        piv[k] = r
+        A[k], A[r] = A[r], A[k]
+        d = A[k][k]
+        if not abs(d) > reg:
+            d = A[k][k] = -reg if d < 0.0 else reg
+        for i in range(k + 1, n):
+            m = A[i][k] / d
+            A[i][k] = m
+            if m != 0.0:
+                rowi, rowk = A[i], A[k]
+                for j in range(k + 1, n):
+                    rowi[j] -= m * rowk[j]
+    return piv
+
+
+def _lu_solve(LU, piv, b):
+    n = len(b)
+    for k in range(n):
+        if piv[k] != k:
+            b[k], b[piv[k]] = b[piv[k]], b[k]
+        for i in range(k + 1, n):
+            b[i] -= LU[i][k] * b[k]
+    for k in range(n - 1, -1, -1):
+        s = b[k]
+        for j in range(k + 1, n):
+            s -= LU[k][j] * b[j]
+        b[k] = s / LU[k][k]
+    return b
+
+
+def _newton(f, ctx, u):
+    """Damped Newton on r(u) = 0 from the warm start ``u``; returns ``(u, converged)`` (as runtime.c)."""
+    u = list(u)
+    n = len(u)
+    r, J = _eval(f, ctx, u, True)
+    norm = _norm(r)
+    for _ in range(NEWTON_MAXIT):
+        if not math.isfinite(norm) or J is None:
+            return u, False
+        if norm == 0.0:
+            return u, True
+        scale = max(abs(v) for row in J for v in row)
+        if not math.isfinite(scale):
+            return u, False
+        J = [list(map(float, row)) for row in J]
+        try:
+            piv = _lu(J, 1e-13 * (scale if scale > 0.0 else 1.0))
+            du = _lu_solve(J, piv, [-v for v in r])
+        except ARITH_ERRORS:
+            return u, False
+        if not all(math.isfinite(d) for d in du):
+            return u, False
+        if all(abs(d) <= NEWTON_RTOL * abs(ui) + NEWTON_ATOL for d, ui in zip(du, u)):
+            return [ui + d for ui, d in zip(u, du)], True
+        lam, accepted, nt = 1.0, False, 0.0
+        for _ls in range(40):
+            ut = [ui + lam * d for ui, d in zip(u, du)]
+            rt, _ = _eval(f, ctx, ut, False)
+            nt = _norm(rt)
+            if math.isfinite(nt) and nt <= (1.0 - 1e-4 * lam) * norm:
+                accepted = True
+                break
+            lam *= 0.5
+        if not accepted:
+            return u, False
+        u = ut
+        if nt == 0.0:
+            return u, True
+        r, J = _eval(f, ctx, u, True)
+        norm = _norm(r)
+    return u, n == 0
+
+
+NAMESPACE = {"math": math, "nan": NAN, "inf": INF, "_sign": _sign, "_mod": _mod, "_pow": _pow, "_fmin": _fmin,
+             "_fmax": _fmax, "_floor": _floor, "_ceil": _ceil, "_heaviside": _heaviside, "_newton": _newton}
+
+
+class PythonModule:
+    """Executes generated source (see ``python_backend``) and offers the backend calls of ``CompiledSystem``."""
+
+    def __init__(self, source: str, meta: dict):
+        namespace = dict(NAMESPACE, __builtins__={})
+        code = compile(source, "<powerbond generated>", "exec")
+        exec(code, namespace)  # safe: generated from validated expression trees, no user text
+        self._rhs, self._out, self._jac = namespace["rhs"], namespace["outputs"], namespace["jacobian"]
+        self._bp = namespace["breakpoints"]
+        self.nx, self.ny = int(meta["n_states"]), int(meta["n_outputs"])
+
+    # list-level calls (work is a list, updated in place)
+    def rhs_list(self, t, x, p, work):
+        dx = [0.0] * self.nx
+        try:
+            status = self._rhs(t, x, p, dx, work)
+        except ARITH_ERRORS:
+            return [NAN] * self.nx, 0
+        return dx, status
+
+    def out_list(self, t, x, p, work):
+        y = [0.0] * self.ny
+        try:
+            status = self._out(t, x, p, y, work)
+        except ARITH_ERRORS:
+            return [NAN] * self.ny, 0
+        return y, status
+
+    def jac_array(self, t, x, p, work):
+        n = self.nx
+        if self._jac is not None:
+            J = [0.0] * (n * n)
+            try:
+                status = self._jac(t, x, p, J, work)
+            except ARITH_ERRORS:
+                return np.full((n, n), NAN), 0
+            return np.array(J).reshape(n, n), status
+        J = np.empty((n, n))
+        xp = list(x)
+        for j in range(n):
+            h = 6.0554544523933395e-06 * max(abs(x[j]), 1.0)
+            h = (x[j] + h) - x[j]
+            xp[j] = x[j] + h
+            fp, s1 = self.rhs_list(t, xp, p, work)
+            xp[j] = x[j] - h
+            fm, s2 = self.rhs_list(t, xp, p, work)
+            xp[j] = x[j]
+            if s1 or s2:
+                return J, s1 or s2
+            J[:, j] = (np.array(fp) - np.array(fm)) / (2.0 * h)
+        return J, 0
+
+    # array-level calls used by CompiledSystem
+    def _call(self, fn, t, x, p, out, work):
+        w = work.tolist()
+        vals, status = fn(t, x.tolist(), p.tolist(), w)
+        out[:] = np.asarray(vals, dtype=float).reshape(-1)
+        work[:] = w
+        return status
+
+    def rhs(self, t, x, p, dx, work):
+        return self._call(self.rhs_list, t, x, p, dx, work)
+
+    def outputs(self, t, x, p, y, work):
+        return self._call(self._out_or_empty, t, x, p, y, work)
+
+    def _out_or_empty(self, t, x, p, work):
+        return self.out_list(t, x, p, work)
+
+    def jacobian(self, t, x, p, J, work):
+        return self._call(self.jac_array, t, x, p, J, work)
+
+    def breakpoints(self, p, out):
+        vals = [0.0] * len(out)
+        n = self._bp(p.tolist(), vals)
+        out[:n] = vals[:n]
+        return n
+
+    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y):
+        from powerbond.codegen.pyfixed import integrate_python
+
+        return integrate_python(self, code, stops, flags, dt, x, p, work, out_x, out_y)
+
+
+__all__ = ["PythonModule", "ERR_METHOD", "ERR_NONFINITE", "ERR_SINGULAR", "STATE_LIMIT"]

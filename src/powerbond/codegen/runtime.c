@@ -1,0 +1,233 @@
+/* powerbond C runtime: pasted into every generated translation unit after the PB_* size macros and
+ * the prototypes of the generated pb_*_impl functions (so gcc can inline them into the loops).
+ *
+ * Contents: scalar helpers (pb_sign, pb_mod), a dense LU with partial pivoting, the damped Newton
+ * solver used by implicit blocks, and the fixed-step integrators (classic RK4 and the linearly
+ * implicit Euler x+ = x + h (I - h J)^-1 f(x)). No global mutable state: everything lives on the
+ * stack, in malloc'd scratch freed before return, or in the caller's work buffer.
+ *
+ * Status codes: 0 ok; k > 0 implicit block k-1 did not converge; PB_ERR_NONFINITE the state became
+ * non-finite or |x| >= 1e150; PB_ERR_SINGULAR (I - hJ) singular; PB_ERR_NOMEM malloc failed;
+ * PB_ERR_METHOD unknown method.
+ */
+#define PB_ERR_NONFINITE (-1)
+#define PB_ERR_SINGULAR (-2)
+#define PB_ERR_NOMEM (-3)
+#define PB_ERR_METHOD (-4)
+#define PB_STATE_LIMIT 1e150
+#define PB_NEWTON_MAXIT 50
+#define PB_NEWTON_RTOL 1e-12
+#define PB_NEWTON_ATOL 1e-14
+
+static inline double pb_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : v); }
+
+/* Floored modulo (result has the sign of b), as sympy's Mod. */
+static inline double pb_mod(double a, double b) {
+    double r = fmod(a, b);
+    if (r != 0.0 && ((r < 0.0) != (b < 0.0))) r += b;
+    return r;
+}
+
+static inline double pb_heaviside(double v, double half) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : half); }
+
+static inline double pb_clamp(double t, double lo, double hi) { return t < lo ? lo : (t > hi ? hi : t); }
+
+/* In-place LU of the row-major n x n matrix A with partial pivoting (piv[k] = row swapped with k).
+ * A pivot with |pivot| <= reg is replaced by +-reg (reg > 0: tiny regularisation); with reg == 0
+ * an exactly zero pivot returns -1. */
+static int pb_lu(int n, double *A, int *piv, double reg) {
+    for (int k = 0; k < n; ++k) {
+        int r = k;
+        double best = fabs(A[k * n + k]);
+        for (int i = k + 1; i < n; ++i) {
+            double v = fabs(A[i * n + k]);
+            if (v > best) { best = v; r = i; }
+        }
+        piv[k] = r;
+        if (r != k)
+            for (int j = 0; j < n; ++j) { double s = A[k * n + j]; A[k * n + j] = A[r * n + j]; A[r * n + j] = s; }
+        double d = A[k * n + k];
+        if (!(fabs(d) > reg)) {
+            if (reg <= 0.0) return -1;
+            d = A[k * n + k] = (d < 0.0 ? -reg : reg);
+        }
+        for (int i = k + 1; i < n; ++i) {
+            double m = A[i * n + k] / d;
+            A[i * n + k] = m;
+            if (m != 0.0)
+                for (int j = k + 1; j < n; ++j) A[i * n + j] -= m * A[k * n + j];
+        }
+    }
+    return 0;
+}
+
+/* Solve (LU) z = b in place in b. */
+static void pb_lu_solve(int n, const double *LU, const int *piv, double *b) {
+    for (int k = 0; k < n; ++k) {
+        if (piv[k] != k) { double s = b[k]; b[k] = b[piv[k]]; b[piv[k]] = s; }
+        for (int i = k + 1; i < n; ++i) b[i] -= LU[i * n + k] * b[k];
+    }
+    for (int k = n - 1; k >= 0; --k) {
+        double s = b[k];
+        for (int j = k + 1; j < n; ++j) s -= LU[k * n + j] * b[j];
+        b[k] = s / LU[k * n + k];
+    }
+}
+
+/* Context of one implicit-block evaluation: time, states, parameters and captured earlier locals. */
+typedef struct { double t; const double *x; const double *p; const double *c; } pb_ctx;
+/* r = residuals(u); when Jb != NULL also Jb = d r / d u (row-major). */
+typedef void (*pb_resfun)(const pb_ctx *ctx, const double *u, double *r, double *Jb);
+
+static double pb_norm2(int n, const double *v) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += v[i] * v[i];
+    return sqrt(s);
+}
+
+/* Damped Newton on r(u) = 0, u warm-started by the caller and overwritten with the solution.
+ * Converged when every |du_i| <= RTOL |u_i| + ATOL (or r == 0). Returns 0 or 1 (failure). */
+static int pb_newton(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
+    double r[PB_BLOCK_MAX], rt[PB_BLOCK_MAX], du[PB_BLOCK_MAX], ut[PB_BLOCK_MAX], J[PB_BLOCK_MAX * PB_BLOCK_MAX];
+    int piv[PB_BLOCK_MAX];
+    f(ctx, u, r, J);
+    double norm = pb_norm2(n, r);
+    for (int it = 0; it < PB_NEWTON_MAXIT; ++it) {
+        if (!isfinite(norm)) return 1;
+        if (norm == 0.0) return 0;
+        double scale = 0.0;
+        for (int i = 0; i < n * n; ++i) { double a = fabs(J[i]); if (a > scale) scale = a; }
+        if (!isfinite(scale)) return 1;
+        if (pb_lu(n, J, piv, 1e-13 * (scale > 0.0 ? scale : 1.0)) != 0) return 1;
+        for (int i = 0; i < n; ++i) du[i] = -r[i];
+        pb_lu_solve(n, J, piv, du);
+        int small = 1;
+        for (int i = 0; i < n; ++i) {
+            if (!isfinite(du[i])) return 1;
+            if (fabs(du[i]) > PB_NEWTON_RTOL * fabs(u[i]) + PB_NEWTON_ATOL) small = 0;
+        }
+        if (small) { for (int i = 0; i < n; ++i) u[i] += du[i]; return 0; }
+        double lam = 1.0, nt = 0.0;
+        int accepted = 0;
+        for (int ls = 0; ls < 40; ++ls, lam *= 0.5) {
+            for (int i = 0; i < n; ++i) ut[i] = u[i] + lam * du[i];
+            f(ctx, ut, rt, NULL);
+            nt = pb_norm2(n, rt);
+            if (isfinite(nt) && nt <= (1.0 - 1e-4 * lam) * norm) { accepted = 1; break; }
+        }
+        if (!accepted) return 1;
+        for (int i = 0; i < n; ++i) u[i] = ut[i];
+        if (nt == 0.0) return 0;
+        f(ctx, u, r, J);
+        norm = pb_norm2(n, r);
+    }
+    return 1;
+}
+
+/* ---- finite-difference jacobian (used when the program has no exact one) --------------------- */
+static int pb_jacobian_fd(double t, const double *x, const double *p, double *J, double *work) {
+    double xp[PB_NXA], fp[PB_NXA], fm[PB_NXA];
+    for (int i = 0; i < PB_NX; ++i) xp[i] = x[i];
+    for (int j = 0; j < PB_NX; ++j) {
+        double h = 6.0554544523933395e-06 * (fabs(x[j]) > 1.0 ? fabs(x[j]) : 1.0); /* cbrt(eps) */
+        volatile double xh = x[j] + h;
+        h = xh - x[j];
+        xp[j] = x[j] + h;
+        int rc = pb_rhs_impl(t, xp, p, fp, work);
+        xp[j] = x[j] - h;
+        rc |= pb_rhs_impl(t, xp, p, fm, work);
+        xp[j] = x[j];
+        if (rc) return rc;
+        for (int i = 0; i < PB_NX; ++i) J[i * PB_NX + j] = (fp[i] - fm[i]) / (2.0 * h);
+    }
+    return 0;
+}
+
+/* ---- fixed-step integrators ------------------------------------------------------------------ */
+static int pb_finite_state(const double *x) {
+    for (int i = 0; i < PB_NX; ++i)
+        if (!(fabs(x[i]) < PB_STATE_LIMIT)) return 0;
+    return 1;
+}
+
+/* One step of length h from ta to tb; x is overwritten only on success. s: 6 NX scratch + NX*NX. */
+static int pb_step(int method, double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
+    double h = tb - ta;
+    double lo = nextafter(ta, HUGE_VAL), hi = nextafter(tb, -HUGE_VAL);
+    if (lo > hi) lo = hi = 0.5 * (ta + tb);
+    double *k1 = s, *k2 = s + PB_NX, *k3 = s + 2 * PB_NX, *k4 = s + 3 * PB_NX, *xt = s + 4 * PB_NX, *xn = s + 5 * PB_NX;
+    int rc;
+    if (method == 0) {
+        double tm = pb_clamp(ta + 0.5 * h, lo, hi);
+        if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
+        for (int i = 0; i < PB_NX; ++i) xt[i] = x[i] + 0.5 * h * k1[i];
+        if ((rc = pb_rhs_impl(tm, xt, p, k2, work))) return rc;
+        for (int i = 0; i < PB_NX; ++i) xt[i] = x[i] + 0.5 * h * k2[i];
+        if ((rc = pb_rhs_impl(tm, xt, p, k3, work))) return rc;
+        for (int i = 0; i < PB_NX; ++i) xt[i] = x[i] + h * k3[i];
+        if ((rc = pb_rhs_impl(hi, xt, p, k4, work))) return rc;
+        for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    } else if (method == 1) {
+        double *A = s + 6 * PB_NX;
+        if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
+        if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
+        for (int i = 0; i < PB_NX * PB_NX; ++i) A[i] = -h * A[i];
+        for (int i = 0; i < PB_NX; ++i) A[i * PB_NX + i] += 1.0;
+        if (pb_lu(PB_NX, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
+        pb_lu_solve(PB_NX, A, piv, k1);
+        for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
+    } else {
+        return PB_ERR_METHOD;
+    }
+    if (!pb_finite_state(xn)) return PB_ERR_NONFINITE;
+    for (int i = 0; i < PB_NX; ++i) x[i] = xn[i];
+    return 0;
+}
+
+static int pb_write_row(int k, double t, const double *x, const double *p, double *work, double *out_x, double *out_y) {
+    for (int i = 0; i < PB_NX; ++i) out_x[(long)k * PB_NX + i] = x[i];
+    double y[PB_NYA];
+    int rc = pb_outputs_impl(t, x, p, y, work);
+    for (int i = 0; i < PB_NY; ++i) out_y[(long)k * PB_NY + i] = y[i];
+    return rc;
+}
+
+/* Whole fixed-step run: between consecutive stops ceil(len/dt_max) equal steps; rows at stops
+ * flagged is_output. On failure: returns the code, *fail_t = time of the last good state left in x. */
+int pb_integrate(int method, int n_stops, const double *stops, const int *is_output, double dt_max, double *x,
+                 const double *p, double *work, double *out_x, double *out_y, double *fail_t, int *n_written) {
+    int k = 0, rc = 0;
+    *n_written = 0;
+    *fail_t = n_stops > 0 ? stops[0] : 0.0;
+    if (n_stops <= 0) return 0;
+    if (method != 0 && method != 1) return PB_ERR_METHOD;
+    double *s = (double *)malloc(sizeof(double) * (size_t)(6 * PB_NX + (method == 1 ? PB_NX * PB_NX : 0) + 1));
+    int *piv = (int *)malloc(sizeof(int) * (size_t)(PB_NX + 1));
+    if (!s || !piv) { free(s); free(piv); return PB_ERR_NOMEM; }
+    if (!pb_finite_state(x)) { rc = PB_ERR_NONFINITE; goto done; }
+    if (is_output[0]) {
+        if ((rc = pb_write_row(k, stops[0], x, p, work, out_x, out_y))) goto done;
+        *n_written = ++k;
+    }
+    for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
+        double ta = stops[sidx], tb = stops[sidx + 1], len = tb - ta;
+        if (len > 0.0) {
+            double r = ceil(len / dt_max - 1e-9);
+            long n = r < 1.0 ? 1 : (long)r;
+            for (long i = 0; i < n; ++i) {
+                double a = ta + len * ((double)i / (double)n);
+                double b = (i + 1 == n) ? tb : ta + len * ((double)(i + 1) / (double)n);
+                if ((rc = pb_step(method, a, b, x, p, work, s, piv))) { *fail_t = a; goto done; }
+            }
+        }
+        *fail_t = tb;
+        if (is_output[sidx + 1]) {
+            if ((rc = pb_write_row(k, tb, x, p, work, out_x, out_y))) goto done;
+            *n_written = ++k;
+        }
+    }
+done:
+    free(s);
+    free(piv);
+    return rc;
+}

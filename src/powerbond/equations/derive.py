@@ -1,0 +1,221 @@
+"""From a causal bond graph to the straight-line :class:`~powerbond.equations.program.Program`.
+
+Every bond variable is assigned exactly once, at the end that outputs it (docs/conventions.md §4):
+
+* Se: e = E(t, …); Sf: f = F(t, …)
+* I (integral): f = p / m or f = Φ(p), dp/dt = e;  C (integral): e = q / c, k·q or Φ(q), dq/dt = f
+* R: e = R·f or Φ(f) (effort out), f = e / R or Ψ(e) (flow out), inverted where needed
+* TF (n): e_in = n·e_out, f_out = n·f_in;  GY (r): e_in = r·f_out, e_out = r·f_in
+* 0-junction: e_i = e_strong, f_strong = −s_strong Σ_{i≠strong} s_i f_i  (s = +1 for a bond into it)
+* 1-junction: f_i = f_strong, e_strong = −s_strong Σ_{i≠strong} s_i e_i
+
+Algebraic loops (cycles among the assignments) are torn and solved (``loops.py``); storage
+elements in derivative causality are eliminated (``dependent.py``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from powerbond.causality import Causality
+from powerbond.errors import ModelError, Problem
+from powerbond.expr import to_sympy
+from powerbond.graph import BondGraph, Kind
+
+from .laws import invert
+
+
+@dataclass(frozen=True)
+class Node:
+    """One causal assignment: ``target = expr``, or (``implicit``) ``residual(target) = 0``."""
+
+    target: sympy.Symbol
+    expr: sympy.Expr
+    element: str
+    implicit: bool = False
+
+
+@dataclass(frozen=True)
+class Storage:
+    name: str
+    kind: Kind
+    symbol: sympy.Symbol      # p or q
+    integral: bool
+    input: sympy.Symbol       # what the element receives (e for I in integral causality, …)
+    output: sympy.Symbol      # what it gives back
+    stored_from_output: sympy.Expr | None  # p (or q) as a function of the received variable, dependent only
+
+
+class CausalForm:
+    """The assignments of a graph under a causality, before they are ordered."""
+
+    def __init__(self, graph: BondGraph, causality: Causality):
+        self.graph = graph
+        self.causality = causality
+        self.time = sympy.Symbol("t", real=True)
+        self.parameters = {name: sympy.Symbol(name, real=True) for name in graph.parameters}
+        self.effort: dict[int, sympy.Symbol] = {}
+        self.flow: dict[int, sympy.Symbol] = {}
+        for bond in graph.bonds:
+            label = self._bond_label(bond)
+            self.effort[bond.index] = sympy.Symbol(label.format("e"), real=True)
+            self.flow[bond.index] = sympy.Symbol(label.format("f"), real=True)
+        self.nodes: list[Node] = []
+        self.storage: dict[str, Storage] = {}
+        self.inputs: dict[str, sympy.Symbol] = {}
+        self.inverted: dict[str, str] = {}
+        self.stored = {name: sympy.Symbol(f"{name}.{'p' if e.kind is Kind.I else 'q'}", real=True)
+                       for name, e in graph.elements.items() if e.kind.is_storage}
+        for name, element in graph.elements.items():
+            self._element(name, element)
+
+    def _bond_label(self, bond) -> str:
+        ends = [end for end in (bond.head, bond.tail) if self.graph.elements[end].kind.is_one_port]
+        ends.sort(key=lambda end: not self.graph.elements[end].kind.is_source)
+        return f"{ends[0]}.{{}}" if ends else f"{{}}[{bond.index + 1}]"
+
+    # -- expressions -------------------------------------------------------------------------
+    def law(self, name: str, law: str, local: dict[str, sympy.Symbol] | None = None) -> sympy.Expr:
+        element = self.graph.elements[name]
+        local = local or {}
+
+        def symbol_for(used: str) -> sympy.Basic:
+            if used == "t":
+                return self.time
+            if used in local:
+                return local[used]
+            if used in self.parameters:
+                return self.parameters[used]
+            owner, _, variable = used.rpartition(".")
+            return self.reference(owner, variable)
+
+        try:
+            return to_sympy(element.laws[law], symbol_for)
+        except (ValueError, TypeError) as error:
+            raise ModelError(Problem(f"cannot use this law: {error}", f"element '{name}', {law}", element.line)) from None
+
+    def reference(self, owner: str, variable: str) -> sympy.Symbol:
+        """The symbol of ``owner.variable`` (validated by the graph already)."""
+        element = self.graph.elements[owner]
+        if variable in ("p", "q"):
+            return self.stored[owner]
+        if element.kind.is_one_port:
+            bond = self.graph.one_port_bond(owner)
+        else:
+            bond = self.strong_bond(owner)
+        return self.effort[bond.index] if variable == "e" else self.flow[bond.index]
+
+    def strong_bond(self, junction: str):
+        """The bond that brings the effort into a 0-junction, or the flow into a 1-junction."""
+        setter = self.causality.effort_from
+        for bond in self.graph.bonds_of(junction):
+            into_zero = setter[bond.index] != junction
+            if into_zero == (self.graph.elements[junction].kind is Kind.ZERO):
+                return bond
+        raise AssertionError(f"junction {junction} has no strong bond")
+
+    # -- elements ------------------------------------------------------------------------------
+    def _assign(self, target, expr, element: str) -> None:
+        self.nodes.append(Node(target, expr, element))
+
+    def _element(self, name: str, element) -> None:
+        kind = element.kind
+        if kind.is_one_port:
+            bond = self.graph.one_port_bond(name)
+            e, f = self.effort[bond.index], self.flow[bond.index]
+            sets_effort = self.causality.effort_from[bond.index] == name
+            if kind.is_effort_source:
+                self._assign(e, self.law(name, "effort"), name)
+                self.inputs[name] = e
+            elif kind.is_flow_source:
+                self._assign(f, self.law(name, "flow"), name)
+                self.inputs[name] = f
+            elif kind is Kind.R:
+                self._resistor(name, element, e, f, sets_effort)
+            else:
+                self._storage(name, element, e, f, sets_effort)
+        elif kind.is_two_port:
+            self._two_port(name, kind)
+        else:
+            self._junction(name, kind)
+
+    def _resistor(self, name, element, e, f, sets_effort: bool) -> None:
+        given = "resistance" if "resistance" in element.laws else ("effort" if "effort" in element.laws else "flow")
+        if given == "resistance":
+            resistance = self.law(name, "resistance")
+            self._assign(e, resistance * f, name) if sets_effort else self._assign(f, e / resistance, name)
+            return
+        law = self.law(name, given, {"e": e, "f": f})
+        out, other = (e, f) if given == "effort" else (f, e)
+        if sets_effort == (given == "effort"):
+            self._assign(out, law, name)
+            return
+        # needed the other way round: other = law^-1(out)
+        solution = invert(law, other, out)
+        if solution is not None and other not in solution.free_symbols:
+            self.inverted[name] = "symbolic"
+            self._assign(other, solution, name)
+        else:
+            self.inverted[name] = "numeric"
+            self.nodes.append(Node(other, law - out, name, implicit=True))
+
+    def _storage(self, name, element, e, f, sets_effort: bool) -> None:
+        stored = self.stored[name]
+        is_inertia = element.kind is Kind.I
+        integral = (not sets_effort) if is_inertia else sets_effort
+        received, given = (e, f) if is_inertia == integral else (f, e)
+        # the law: output variable of integral causality as a function of the stored quantity
+        if is_inertia:
+            law = stored / self.law(name, "inertia") if "inertia" in element.laws else self.law(name, "flow", {"p": stored})
+            integral_out = f
+        else:
+            if "stiffness" in element.laws:
+                law = self.law(name, "stiffness") * stored
+            elif "compliance" in element.laws:
+                law = stored / self.law(name, "compliance")
+            else:
+                law = self.law(name, "effort", {"q": stored})
+            integral_out = e
+        if integral:
+            self._assign(integral_out, law, name)
+            self.storage[name] = Storage(name, element.kind, stored, True, received, given, None)
+            return
+        # derivative causality: the element receives its integral-causality output variable
+        stored_value = invert(law, stored, integral_out)
+        if stored_value is None:
+            raise ModelError(Problem(
+                "this storage element is in derivative causality but its law has no unique inverse; "
+                "give it a linear law or change the graph", f"element '{name}'", element.line))
+        self._assign(stored, stored_value, name)
+        self.storage[name] = Storage(name, element.kind, stored, False, integral_out, given, stored_value)
+
+    def _two_port(self, name: str, kind: Kind) -> None:
+        first, second = self.graph.two_port_bonds(name)
+        ratio = self.law(name, "ratio")
+        e1, f1, e2, f2 = self.effort[first.index], self.flow[first.index], self.effort[second.index], self.flow[second.index]
+        sets_first = self.causality.effort_from[first.index] == name
+        if kind.is_transformer:
+            if sets_first:
+                self._assign(e1, ratio * e2, name)
+                self._assign(f2, ratio * f1, name)
+            else:
+                self._assign(e2, e1 / ratio, name)
+                self._assign(f1, f2 / ratio, name)
+        else:
+            if sets_first:
+                self._assign(e1, ratio * f2, name)
+                self._assign(e2, ratio * f1, name)
+            else:
+                self._assign(f2, e1 / ratio, name)
+                self._assign(f1, e2 / ratio, name)
+
+    def _junction(self, name: str, kind: Kind) -> None:
+        strong = self.strong_bond(name)
+        common, summed = (self.effort, self.flow) if kind is Kind.ZERO else (self.flow, self.effort)
+        others = [bond for bond in self.graph.bonds_of(name) if bond.index != strong.index]
+        for bond in others:
+            self._assign(common[bond.index], common[strong.index], name)
+        total = sympy.Add(*[bond.sign_at(name) * summed[bond.index] for bond in others])
+        self._assign(summed[strong.index], -strong.sign_at(name) * total, name)

@@ -1,0 +1,65 @@
+"""Readable state equations (like seed 001 Fig. 3.5, with element names) and their LaTeX form."""
+
+from __future__ import annotations
+
+import re
+
+import sympy
+
+from .system import Equations
+
+
+def causality_report(equations: Equations) -> list[str]:
+    """One line per fact a modeller needs: states, dependent storage, loops, inverted laws, bonds."""
+    causality = equations.causality
+    graph = equations.graph
+    lines = [f"states ({len(equations.state_names)}): {', '.join(equations.state_names) or 'none'}"]
+    if equations.dependent:
+        lines.append("derivative causality (eliminated, not states): " + ", ".join(equations.dependent))
+    for loop in equations.loops:
+        kind = "linear" if loop.linear else "nonlinear"
+        lines.append(f"algebraic loop through {', '.join(loop.elements)}: {kind}, solved {loop.method}ally "
+                     f"for {', '.join(loop.unknowns)}")
+    for name, how in equations.inverted.items():
+        lines.append(f"law of '{name}' inverted {how}ally" + (" (solved at run time)" if how == "numeric" else ""))
+    if causality.arbitrary:
+        lines.append("arbitrary causal choices on: " + ", ".join(str(graph.bonds[i]) for i in causality.arbitrary))
+    lines.append("causality:")
+    for bond in graph.bonds:
+        setter = causality.effort_from[bond.index]
+        lines.append(f"  {bond}: effort set by {setter}, flow set by {bond.other(setter)}")
+    return lines
+
+
+def equations_text(equations: Equations) -> str:
+    lines = [f"# {equations.graph.name}"]
+    lines += [f"# {line}" for line in causality_report(equations)]
+    for name, expr in equations.source_equations().items():
+        lines.append(f"{name} = {expr}")
+    for name, expr in equations.state_equations().items():
+        lines.append(f"d({name})/dt = {expr}")
+    return "\n".join(lines) + "\n"
+
+
+def _latex_name(name: str) -> str:
+    if "." in name:
+        owner, _, variable = name.rpartition(".")
+        escaped = owner.replace("_", r"\_")
+        return f"{variable}_{{\\mathrm{{{escaped}}}}}"
+    if re.fullmatch(r"[A-Za-z]+_[A-Za-z0-9]+", name):
+        head, tail = name.split("_", 1)
+        return f"{head}_{{{tail}}}"
+    return name
+
+
+def equations_latex(equations: Equations) -> str:
+    symbols = {}
+    for expr in list(equations.state_equations().values()) + list(equations.source_equations().values()):
+        for symbol in expr.free_symbols:
+            symbols[symbol] = _latex_name(symbol.name)
+    rows = []
+    for name, expr in equations.source_equations().items():
+        rows.append(f"{_latex_name(name)} &= {sympy.latex(expr, symbol_names=symbols)}")
+    for name, expr in equations.state_equations().items():
+        rows.append(f"\\dot{{{_latex_name(name)}}} &= {sympy.latex(expr, symbol_names=symbols)}")
+    return "\\begin{align}\n" + " \\\\\n".join(rows) + "\n\\end{align}\n"

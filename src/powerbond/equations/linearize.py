@@ -1,0 +1,121 @@
+"""Linearisation x' ≈ A·δx + B·δu, y ≈ C·δx + D·δu around an operating point, by exact derivatives.
+
+The inputs u are the sources (an effort source's effort, a flow source's flow), by element name;
+the outputs y are the one-port elements' efforts and flows. Derivatives are propagated forward
+through the program: for a step v = g(w): dv = Σ ∂g/∂w · dw with the partials ∂g/∂w taken
+symbolically and evaluated at the point; an implicit block r(u, w) = 0 contributes
+du = −(∂r/∂u)⁻¹ (∂r/∂w) dw. A source whose value depends on the state (modulation) contributes
+its own feedback to A, and the input perturbation adds on top of it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sympy
+from scipy.optimize import root
+
+from powerbond.errors import SimulationError
+
+from .program import Assign, ImplicitBlock
+from .system import Equations
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    states: tuple[str, ...]
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    operating_point: dict[str, float]
+
+    def eigenvalues(self) -> np.ndarray:
+        """Eigenvalues of A [1/s], sorted by magnitude."""
+        values = np.linalg.eigvals(self.A) if self.A.size else np.zeros(0, dtype=complex)
+        return values[np.argsort(np.abs(values), kind="stable")]
+
+    def to_dict(self) -> dict:
+        return {
+            "states": list(self.states),
+            "inputs": list(self.inputs),
+            "outputs": list(self.outputs),
+            "A": self.A.tolist(), "B": self.B.tolist(), "C": self.C.tolist(), "D": self.D.tolist(),
+            "eigenvalues": [[float(v.real), float(v.imag)] for v in self.eigenvalues()],
+        }
+
+
+def _number(expr: sympy.Expr, values: dict) -> float:
+    value = expr.xreplace(values)
+    try:
+        return float(value)
+    except TypeError:
+        return float(sympy.N(value))
+
+
+def linearize(equations: Equations, parameters: dict[str, float], state: np.ndarray, *, time: float = 0.0) -> LinearModel:
+    program = equations.program
+    inputs = equations.form.inputs
+    input_index = {symbol: k for k, symbol in enumerate(inputs.values())}
+    n, m = len(program.states), len(inputs)
+    values: dict[sympy.Symbol, sympy.Float] = {program.time: sympy.Float(time)}
+    values.update({symbol: sympy.Float(parameters[name]) for name, symbol in zip(program.parameter_names, program.parameters)})
+    values.update({symbol: sympy.Float(float(x)) for symbol, x in zip(program.states, state)})
+    grads: dict[sympy.Symbol, np.ndarray] = {}
+    for j, symbol in enumerate(program.states):
+        grads[symbol] = np.eye(n + m)[j]
+
+    def gradient(expr: sympy.Expr, extra: dict | None = None) -> np.ndarray:
+        total = np.zeros(n + m)
+        point = values if extra is None else {**values, **extra}
+        for symbol in expr.free_symbols:
+            if symbol in grads:
+                total += _number(sympy.diff(expr, symbol), point) * grads[symbol]
+        return total
+
+    for step in program.steps:
+        if isinstance(step, Assign):
+            values[step.target] = sympy.Float(_number(step.expr, values))
+            grad = gradient(step.expr)
+            if step.target in input_index:
+                grad = grad + np.eye(n + m)[n + input_index[step.target]]
+            grads[step.target] = grad
+        else:
+            _block(step, values, grads, gradient)
+    derivative_rows = [gradient(expr) for expr in program.derivatives]
+    one_ports = [name for name, e in equations.graph.elements.items() if e.kind.is_one_port]
+    output_names = tuple(f"{name}.{v}" for name in one_ports for v in ("e", "f"))
+    output_expr = dict(zip(program.output_names, program.outputs))
+    output_rows = [gradient(output_expr[name]) for name in output_names]
+    jac = np.array(derivative_rows).reshape(n, n + m)
+    out = np.array(output_rows).reshape(len(output_names), n + m)
+    point = {name: float(x) for name, x in zip(program.state_names, state)}
+    return LinearModel(jac[:, :n], jac[:, n:], out[:, :n], out[:, n:], program.state_names, tuple(inputs),
+                       output_names, point)
+
+
+def _block(block: ImplicitBlock, values: dict, grads: dict, gradient) -> None:
+    """Solve the block at the point, then differentiate it implicitly."""
+    resolved: dict = {}
+    for inner in block.inner:
+        resolved[inner.target] = inner.expr.xreplace(resolved)
+    residuals = [r.xreplace(resolved) for r in block.residuals]
+    unknowns = block.unknowns
+
+    def equations_at(guess):
+        point = {**values, **{u: sympy.Float(float(g)) for u, g in zip(unknowns, guess)}}
+        return [_number(r, point) for r in residuals]
+
+    solution = root(equations_at, np.zeros(len(unknowns)), method="hybr")
+    if not solution.success:
+        raise SimulationError(f"cannot solve the implicit equations of {block.label} at the operating point")
+    guess = {u: sympy.Float(float(g)) for u, g in zip(unknowns, solution.x)}
+    r_u = np.array([[_number(d, {**values, **guess}) for d in row] for row in block.jacobian])
+    r_w = np.array([gradient(r, guess) for r in residuals])
+    du = -np.linalg.solve(r_u, r_w)
+    for k, u in enumerate(unknowns):
+        values[u] = guess[u]
+        grads[u] = du[k]

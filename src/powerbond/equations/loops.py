@@ -1,0 +1,94 @@
+"""Ordering the causal assignments into steps, and solving algebraic loops (docs/conventions.md §4).
+
+A cycle among the assignments is an algebraic loop. It is torn into a few unknowns (``graphs.tear``);
+the remaining assignments of the loop become explicit in the unknowns, and the unknowns satisfy
+``u − expr(u) = 0``. Where that system is linear and small (≤ 3 unknowns) it is solved
+symbolically; otherwise it becomes an :class:`ImplicitBlock` solved by Newton's method at run
+time (a linear block converges in one step). A law needed in its inverse form with no unique
+symbolic inverse is an implicit equation of one unknown, solved the same way.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from .derive import Node
+from .graphs import is_cyclic, strong_components, tear
+from .laws import is_linear_in
+from .program import Assign, ImplicitBlock, Step
+
+SYMBOLIC_LIMIT = 3
+
+
+@dataclass(frozen=True)
+class Loop:
+    """An algebraic loop (or an implicit law) as the report shows it."""
+
+    elements: tuple[str, ...]
+    unknowns: tuple[str, ...]
+    method: str  # "symbolic" or "numeric"
+    linear: bool
+
+
+def order_steps(nodes: list[Node]) -> tuple[list[Step], list[Loop]]:
+    """The nodes as straight-line steps in dependency order, loops solved."""
+    producer = {node.target: index for index, node in enumerate(nodes)}
+    edges = []
+    for index, node in enumerate(nodes):
+        for symbol in node.expr.free_symbols:
+            source = producer.get(symbol)
+            if source is not None and not (node.implicit and source == index):
+                edges.append((source, index))
+    edge_set = set(edges)
+    steps: list[Step] = []
+    loops: list[Loop] = []
+    for component in strong_components(len(nodes), edges):
+        if not is_cyclic(component, edge_set) and not nodes[component[0]].implicit:
+            node = nodes[component[0]]
+            steps.append(Assign(node.target, node.expr))
+            continue
+        inner_edges = [(a, b) for a, b in edges if a in component and b in component]
+        block_steps, loop = _solve_loop([nodes[i] for i in component], component, inner_edges)
+        steps += block_steps
+        loops.append(loop)
+    return steps, loops
+
+
+def _solve_loop(members: list[Node], ids: list[int], edges: list[tuple[int, int]]) -> tuple[list[Step], Loop]:
+    by_id = dict(zip(ids, members))
+    forced = {i for i in ids if by_id[i].implicit}
+    torn, inner_order = tear(ids, edges, forced=forced)
+    torn_nodes = [by_id[i] for i in ids if i in torn]
+    inner = [by_id[i] for i in inner_order]
+    unknowns = tuple(node.target for node in torn_nodes)
+    residuals = [node.expr if node.implicit else node.target - node.expr for node in torn_nodes]
+    # residuals as functions of the unknowns alone (inner assignments substituted)
+    resolved: dict[sympy.Symbol, sympy.Expr] = {}
+    for node in inner:
+        resolved[node.target] = node.expr.xreplace(resolved)
+    substituted = [residual.xreplace(resolved) for residual in residuals]
+    elements = tuple(dict.fromkeys(node.element for node in members))
+    names = tuple(str(u) for u in unknowns)
+    linear = all(is_linear_in(r, unknowns) for r in substituted)
+    inner_steps = [Assign(node.target, node.expr) for node in inner]
+    if linear and len(unknowns) <= SYMBOLIC_LIMIT:
+        matrix = sympy.Matrix([[sympy.diff(r, u) for u in unknowns] for r in substituted])
+        zero = {u: sympy.Integer(0) for u in unknowns}
+        rhs = sympy.Matrix([-r.xreplace(zero) for r in substituted])
+        if matrix.det() != 0:
+            solution = matrix.LUsolve(rhs)
+            steps = [Assign(u, sympy.together(value)) for u, value in zip(unknowns, solution)]
+            return steps + inner_steps, Loop(elements, names, "symbolic", True)
+    jacobian = tuple(tuple(sympy.diff(r, u) for u in unknowns) for r in substituted)
+    # inside the block the inner assignments use private copies, re-assigned after it converges
+    private = {node.target: sympy.Symbol(f"{node.target.name}~", real=True) for node in inner}
+    block = ImplicitBlock(
+        unknowns=unknowns,
+        inner=tuple(Assign(private[node.target], node.expr.xreplace(private)) for node in inner),
+        residuals=tuple(r.xreplace(private) for r in residuals),
+        jacobian=jacobian,
+        label=", ".join(elements),
+    )
+    return [block] + inner_steps, Loop(elements, names, "numeric", linear)

@@ -1,0 +1,69 @@
+"""The straight-line program: what the equations layer hands to code generation.
+
+A :class:`Program` computes, from time ``t``, the state vector ``x`` and the parameter vector ``p``:
+
+1. ``steps`` in order — each an :class:`Assign` (``target = expr``) or an :class:`ImplicitBlock`
+   (unknowns solved from residual equations by Newton's method at run time);
+2. ``derivatives`` — dx_i/dt, one expression per state;
+3. ``outputs`` — the reported signals (bond efforts and flows, element powers, …).
+
+Every expression uses only: the time symbol, state symbols, parameter symbols and the targets of
+earlier steps. ``jacobian`` (when given) holds exact entries d(dx_i/dt)/dx_j computed after
+``jacobian_steps``; when it is ``None`` the code generator differentiates numerically.
+``breakpoints`` are expressions of the parameters only: times at which the right-hand side is
+discontinuous (``t <= l/v`` gives ``l/v``); solvers stop and restart exactly there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Union
+
+import sympy
+
+
+@dataclass(frozen=True)
+class Assign:
+    """``target = expr``."""
+
+    target: sympy.Symbol
+    expr: sympy.Expr
+
+
+@dataclass(frozen=True)
+class ImplicitBlock:
+    """Unknowns ``u`` with residuals ``r(u) = 0``, solved by damped Newton at run time.
+
+    ``inner`` are assignments evaluated from the current guess of the unknowns before the residuals
+    (the torn part of an algebraic loop). ``jacobian[i][j] = d residuals[i] / d unknowns[j]`` as a
+    total derivative through ``inner``. ``label`` names the elements involved, for messages.
+    """
+
+    unknowns: tuple[sympy.Symbol, ...]
+    inner: tuple[Assign, ...]
+    residuals: tuple[sympy.Expr, ...]
+    jacobian: tuple[tuple[sympy.Expr, ...], ...]
+    label: str = ""
+
+
+Step = Union[Assign, ImplicitBlock]
+
+
+@dataclass(frozen=True)
+class Program:
+    time: sympy.Symbol
+    states: tuple[sympy.Symbol, ...]
+    parameters: tuple[sympy.Symbol, ...]
+    steps: tuple[Step, ...]
+    derivatives: tuple[sympy.Expr, ...]
+    outputs: tuple[sympy.Expr, ...]
+    breakpoints: tuple[sympy.Expr, ...] = ()
+    jacobian_steps: tuple[Assign, ...] = ()
+    jacobian: tuple[tuple[int, int, sympy.Expr], ...] | None = None
+    state_names: tuple[str, ...] = field(default=())
+    output_names: tuple[str, ...] = field(default=())
+    parameter_names: tuple[str, ...] = field(default=())
+
+    @property
+    def implicit_blocks(self) -> tuple[ImplicitBlock, ...]:
+        return tuple(step for step in self.steps if isinstance(step, ImplicitBlock))

@@ -1,0 +1,123 @@
+"""The derived equations of a bond graph: the program for code generation and the report.
+
+``derive_equations(graph)`` runs causality, builds the causal assignments, orders them (solving
+algebraic loops), eliminates dependent storage elements, and packages everything as
+:class:`Equations`: explicit state equations x' = f(x, u, t) in the states p (I) and q (C), every
+bond's effort and flow and every one-port element's power as outputs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import sympy
+
+from powerbond.causality import Causality, assign_causality
+from powerbond.graph import BondGraph
+
+from .breakpoints import find_breakpoints
+from .dependent import eliminate_dependent, resolve
+from .derive import CausalForm
+from .jacobian import forward_jacobian
+from .loops import Loop, order_steps
+from .program import Assign, Program
+
+
+@dataclass(frozen=True)
+class Output:
+    """A reported signal: ``name`` ("body.e", "body.power", "bond3.f"), its expression."""
+
+    name: str
+    expr: sympy.Expr
+
+
+@dataclass
+class Equations:
+    graph: BondGraph
+    causality: Causality
+    form: CausalForm
+    program: Program
+    loops: list[Loop] = field(default_factory=list)
+    dependent_loop: Loop | None = None
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        return self.program.state_names
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        return tuple(self.form.inputs)
+
+    @property
+    def dependent(self) -> tuple[str, ...]:
+        return self.causality.dependent
+
+    @property
+    def inverted(self) -> dict[str, str]:
+        return dict(self.form.inverted)
+
+    @cached_property
+    def _with_inputs(self) -> dict[sympy.Symbol, sympy.Expr]:
+        """Assigned symbols resolved down to states, parameters, time and the source values."""
+        inputs = set(self.form.inputs.values())
+        steps = [s for s in self.program.steps if not (isinstance(s, Assign) and s.target in inputs)]
+        return resolve(steps)
+
+    def state_equations(self) -> dict[str, sympy.Expr]:
+        """dx/dt for every state, as an expression of states, parameters, sources and ``t``."""
+        resolved = self._with_inputs
+        return {name: expr.xreplace(resolved) for name, expr in zip(self.program.state_names, self.program.derivatives)}
+
+    def source_equations(self) -> dict[str, sympy.Expr]:
+        """Each source's value, as written in the model."""
+        assigned = {s.target: s.expr for s in self.program.steps if isinstance(s, Assign)}
+        return {f"{name}.{str(symbol).rsplit('.', 1)[-1]}": assigned[symbol] for name, symbol in self.form.inputs.items()}
+
+
+def derive_equations(graph: BondGraph) -> Equations:
+    """Causality, assignments, loops, dependent storage, outputs → :class:`Equations`."""
+    graph.check()
+    causality = assign_causality(graph)
+    form = CausalForm(graph, causality)
+    steps, loops = order_steps(form.nodes)
+    dependent_steps, dependent_loop = eliminate_dependent(form, steps)
+    steps = dependent_steps + steps
+
+    storage = list(form.storage.values())
+    states = [s for s in storage if s.integral]
+    derivatives = [s.input for s in states]
+    outputs = _outputs(graph, form)
+    jacobian = forward_jacobian(steps, derivatives, [s.symbol for s in states])
+    every = [step.expr for step in steps if isinstance(step, Assign)]
+    every += [r for step in steps if not isinstance(step, Assign) for r in step.residuals]
+    breakpoints = find_breakpoints(every, form.time, set(form.parameters.values()))
+    program = Program(
+        time=form.time,
+        states=tuple(s.symbol for s in states),
+        parameters=tuple(form.parameters.values()),
+        steps=tuple(steps),
+        derivatives=tuple(derivatives),
+        outputs=tuple(o.expr for o in outputs),
+        breakpoints=tuple(breakpoints),
+        jacobian_steps=tuple(jacobian[0]) if jacobian else (),
+        jacobian=tuple(jacobian[1]) if jacobian else None,
+        state_names=tuple(str(s.symbol) for s in states),
+        output_names=tuple(o.name for o in outputs),
+        parameter_names=tuple(form.parameters),
+    )
+    return Equations(graph, causality, form, program, loops, dependent_loop)
+
+
+def _outputs(graph: BondGraph, form: CausalForm) -> list[Output]:
+    outputs = [Output(str(s.symbol), s.symbol) for s in form.storage.values() if not s.integral]
+    for name, element in graph.elements.items():
+        if not element.kind.is_one_port:
+            continue
+        bond = graph.one_port_bond(name)
+        e, f = form.effort[bond.index], form.flow[bond.index]
+        outputs += [Output(f"{name}.e", e), Output(f"{name}.f", f), Output(f"{name}.power", bond.sign_at(name) * e * f)]
+    for bond in graph.bonds:
+        outputs += [Output(f"bond{bond.index + 1}.e", form.effort[bond.index]),
+                    Output(f"bond{bond.index + 1}.f", form.flow[bond.index])]
+    return outputs

@@ -1,0 +1,115 @@
+"""``to_sympy(expr, symbol_for)``: the sympy form of an expression tree (sympy imported lazily).
+
+Built with sympy constructors only (never sympify/parse_expr on text):
+
+* integer-valued numbers -> ``Integer``, others -> ``Float``; ``pi`` -> ``sympy.pi``;
+  other names -> ``symbol_for(name)``;
+* ``%`` -> ``Mod``, ``**`` -> ``Pow``; functions -> their sympy builders (``functions`` first);
+* ``x if c else y`` -> ``Piecewise((x, c), (y, True))``;
+* comparisons -> relationals (a chain -> ``And``); ``and``/``or``/``not`` -> ``And``/``Or``/``Not``;
+* a condition used as a number -> ``Piecewise((1, cond), (0, True))``;
+  a number used as a condition -> ``Ne(value, 0)``.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Mapping
+
+from .errors import ExpressionError
+from .functions import MATH_FUNCTIONS, arity_problem, sympy_functions
+from .nodes import PI, BoolOp, Binary, Call, Compare, Expr, IfElse, Name, Not, Number, Unary
+
+_BOOLEAN_NODES = (Compare, BoolOp, Not)
+
+
+def to_sympy(expr: Expr, symbol_for: Callable[[str], object], *,
+             functions: Mapping[str, Callable[..., object]] | None = None):
+    """The sympy expression of ``expr``; ``symbol_for(name)`` gives the sympy object of each name."""
+    import sympy
+
+    builder = _Builder(sympy, expr, symbol_for, functions or {})
+    try:
+        return builder.number(expr)
+    except (TypeError, ValueError) as error:
+        if isinstance(error, ExpressionError):
+            raise
+        raise ExpressionError(f"cannot convert to sympy: {error}", str(expr), None) from None
+
+
+def to_sympy_condition(expr: Expr, symbol_for: Callable[[str], object], *,
+                       functions: Mapping[str, Callable[..., object]] | None = None):
+    """The sympy boolean of ``expr`` used as a condition (a number ``x`` means ``Ne(x, 0)``)."""
+    import sympy
+
+    return _Builder(sympy, expr, symbol_for, functions or {}).condition(expr)
+
+
+class _Builder:
+    def __init__(self, sympy, root: Expr, symbol_for, functions):
+        self.sp = sympy
+        self.root = root
+        self.symbol_for = symbol_for
+        self.functions = functions
+        self.builtins = sympy_functions()
+
+    def number(self, node: Expr):
+        sp = self.sp
+        if isinstance(node, Number):
+            value = node.value
+            if value in (float("inf"), float("-inf")):
+                return sp.oo if value > 0 else -sp.oo
+            if value.is_integer() and abs(value) < 1e15:
+                return sp.Integer(int(value))
+            return sp.Float(value)
+        if isinstance(node, Name):
+            return sp.pi if node.id == PI else self.symbol_for(node.id)
+        if isinstance(node, Unary):
+            operand = self.number(node.operand)
+            return -operand if node.op == "-" else operand
+        if isinstance(node, Binary):
+            left, right = self.number(node.left), self.number(node.right)
+            if node.op == "+":
+                return sp.Add(left, right)
+            if node.op == "-":
+                return sp.Add(left, sp.Mul(sp.Integer(-1), right))
+            if node.op == "*":
+                return sp.Mul(left, right)
+            if node.op == "/":
+                return sp.Mul(left, sp.Pow(right, sp.Integer(-1)))
+            if node.op == "%":
+                return sp.Mod(left, right)
+            return sp.Pow(left, right)
+        if isinstance(node, IfElse):
+            return sp.Piecewise((self.number(node.body), self.condition(node.test)),
+                                (self.number(node.orelse), True))
+        if isinstance(node, Call):
+            return self.call(node)
+        if isinstance(node, _BOOLEAN_NODES):
+            return sp.Piecewise((sp.Integer(1), self.condition(node)), (sp.Integer(0), True))
+        raise ExpressionError(f"cannot convert a {type(node).__name__} node to sympy", str(self.root), None)
+
+    def condition(self, node: Expr):
+        sp = self.sp
+        if isinstance(node, Compare):
+            relations = {"<": sp.Lt, "<=": sp.Le, ">": sp.Gt, ">=": sp.Ge, "==": sp.Eq, "!=": sp.Ne}
+            operands = [self.number(node.first)] + [self.number(r) for r in node.rest]
+            parts = [relations[op](operands[i], operands[i + 1]) for i, op in enumerate(node.ops)]
+            return parts[0] if len(parts) == 1 else sp.And(*parts)
+        if isinstance(node, BoolOp):
+            values = [self.condition(v) for v in node.values]
+            return sp.And(*values) if node.op == "and" else sp.Or(*values)
+        if isinstance(node, Not):
+            return sp.Not(self.condition(node.operand))
+        return sp.Ne(self.number(node), sp.Integer(0))
+
+    def call(self, node: Call):
+        if node.func in self.functions:
+            builder = self.functions[node.func]
+        elif node.func in self.builtins:
+            problem = arity_problem(node.func, MATH_FUNCTIONS[node.func], len(node.args))
+            if problem:
+                raise ExpressionError(problem, str(self.root), None)
+            builder = self.builtins[node.func]
+        else:
+            raise ExpressionError(f"unknown function {node.func!r}", str(self.root), None)
+        return builder(*[self.number(a) for a in node.args])

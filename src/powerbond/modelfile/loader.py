@@ -1,0 +1,275 @@
+"""A model file (YAML text) → a checked :class:`~powerbond.graph.BondGraph` and its settings.
+
+Everything is validated before anything is used, and **every** problem is reported at once in one
+:class:`~powerbond.errors.ModelError`, each naming its element, bond, parameter or section and line.
+
+Each top-level section is read by one function in :data:`SECTIONS` (section name → handler), in
+that order, whatever the order in the file; a new section is one more handler. A handler gets the
+section's node and the :class:`Build` it adds to (the graph, problems, settings, …).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from powerbond.errors import ModelError, Problem
+from powerbond.expr import Expr, ExpressionError, check_calls, parse
+from powerbond.graph import BondGraph, Element, Kind, parse_kind
+
+from .settings import SimulationSettings, parse_settings
+from .yaml_nodes import Map, Node, Scalar, Seq, compose, describe
+
+
+@dataclass
+class Build:
+    """What the section handlers build: the graph, the settings, and every problem found so far."""
+
+    graph: BondGraph
+    problems: list[Problem] = field(default_factory=list)
+    settings: SimulationSettings = field(default_factory=SimulationSettings)
+    description: str | None = None
+    #: Elements declared in the file that could not be built (bad type, …): bonds to them are not dangling.
+    broken: set[str] = field(default_factory=set)
+    #: Sections whose whole node was unusable (or missing): the graph is then not checked, to spare noise.
+    unusable: set[str] = field(default_factory=set)
+    #: Extra functions for :func:`powerbond.expr.check_calls` (a later ``tables`` section adds these).
+    functions: dict[str, int] | None = None
+
+    def problem(self, message: str, where: str = "", line: int | None = None) -> None:
+        self.problems.append(Problem(message, where, line))
+
+    def duplicates(self, node: Map, what: str) -> None:
+        """A problem for every key of ``node`` given twice; ``what`` names it ("element", …)."""
+        for first, again in node.duplicates():
+            self.problem(f"declared twice (first on line {first.line})", f"{what} '{again.key}'", again.line)
+
+    def expression(self, node: Node, where: str, *, what: str = "a law") -> Expr:
+        """``node`` (a number or expression text) parsed and its calls checked; ``0`` after a problem."""
+        if isinstance(node, Scalar) and node.is_number:
+            if not math.isfinite(float(node.value)):
+                self.problem(f"{what} must be a finite number, not {node.text}", where, node.line)
+                return parse("0")
+            return parse(repr(float(node.value)))
+        if not (isinstance(node, Scalar) and isinstance(node.value, str)):
+            self.problem(f"{what} must be a number or an expression, not {describe(node)}", where, node.line)
+            return parse("0")
+        try:
+            expr = parse(node.value)
+        except ExpressionError as error:
+            self.problem(f"bad expression: {error}", where, node.line)
+            return parse("0")
+        calls = check_calls(expr, self.functions)
+        for message in calls:
+            self.problem(message, where, node.line)
+        return parse("0") if calls else expr
+
+
+Section = Callable[[Node, Build], None]
+
+
+def _name(node: Node, build: Build) -> None:
+    if isinstance(node, Scalar) and node.value is not None and node.text.strip():
+        build.graph.name = node.text.strip()
+    else:
+        build.problem(f"the model's name must be text, not {describe(node)}", "section 'name'", node.line)
+
+
+def _description(node: Node, build: Build) -> None:
+    if isinstance(node, Scalar) and isinstance(node.value, str):
+        build.description = node.value
+    else:
+        build.problem(f"must be text, not {describe(node)}", "section 'description'", node.line)
+
+
+def _parameters(node: Node, build: Build) -> None:
+    if not isinstance(node, Map):
+        build.problem(f"must be a mapping of name: value, not {describe(node)}", "section 'parameters'", node.line)
+        build.unusable.add("parameters")
+        return
+    build.duplicates(node, "parameter")
+    for entry in node.unique():
+        expr = build.expression(entry.value, f"parameter '{entry.key}'", what="a parameter")
+        build.graph.parameter(entry.key, expr, line=entry.line)
+
+
+def _elements(node: Node, build: Build) -> None:
+    if not isinstance(node, Map):
+        build.problem(f"must be a mapping of name: {{type: …, laws…}}, not {describe(node)}", "section 'elements'",
+                      node.line)
+        build.unusable.add("elements")
+        return
+    build.duplicates(node, "element")
+    for entry in node.unique():
+        element = _element(entry.key, entry.value, entry.line, build)
+        if element is None:
+            build.broken.add(entry.key)
+        else:
+            build.graph.add(element)
+
+
+def _element(name: str, node: Node, line: int, build: Build) -> Element | None:
+    """The element declared as ``name: node`` on ``line``, or ``None`` (after a problem) if it has no kind."""
+    where = f"element '{name}'"
+    if not isinstance(node, Map):
+        build.problem(f"must be a mapping with a type and its laws (e.g. {{type: I, inertia: m}}), "
+                      f"not {describe(node)}", where, line)
+        return None
+    for first, again in node.duplicates():
+        build.problem(f"given twice (first on line {first.line})", f"{where}, {again.key}", again.line)
+    kind_node = node.get("type")
+    kind = None
+    if kind_node is None or (isinstance(kind_node, Scalar) and (kind_node.value is None or not kind_node.text.strip())):
+        build.problem(f"has no type ({_known_kinds()})", where, line)
+    elif not isinstance(kind_node, Scalar):
+        build.problem(f"the type must be a name ({_known_kinds()}), not {describe(kind_node)}", where, kind_node.line)
+    else:
+        try:
+            kind = parse_kind(kind_node.text.strip())  # raw text: ``type: 0`` (an int) is the 0-junction
+        except ValueError as error:
+            build.problem(str(error), where, kind_node.line)
+    laws = {entry.key: build.expression(entry.value, f"{where}, {entry.key}")
+            for entry in node.unique() if entry.key != "type"}
+    return None if kind is None else Element(name, kind, laws, line=line)
+
+
+def _known_kinds() -> str:
+    return "known: " + ", ".join(kind.value for kind in Kind)
+
+
+def _bonds(node: Node, build: Build) -> None:
+    if not isinstance(node, Seq):
+        build.problem(f"must be a list of [tail, head] pairs, not {describe(node)}", "section 'bonds'", node.line)
+        build.unusable.add("bonds")
+        return
+    for number, item in enumerate(node.items, start=1):
+        ends = item.items if isinstance(item, Seq) else None
+        if ends is None or len(ends) != 2:
+            got = f"it has {len(ends)} items" if ends is not None else f"not {describe(item)}"
+            build.problem(f"a bond must be a list of two element names [tail, head]; {got}", f"bond {number}",
+                          item.line)
+            continue
+        bad = [end for end in ends if not (isinstance(end, Scalar) and end.value is not None and end.text.strip())]
+        if bad:
+            build.problem(f"a bond joins two element names, not {describe(bad[0])}", f"bond {number}", item.line)
+            continue
+        build.graph.connect(ends[0].text.strip(), ends[1].text.strip(), line=item.line)
+
+
+def _simulation(node: Node, build: Build) -> None:
+    build.settings, problems = parse_settings(node)
+    build.problems += problems
+
+
+#: Top-level sections, in the order they are read: name → handler.
+SECTIONS: dict[str, Section] = {
+    "name": _name,
+    "description": _description,
+    "parameters": _parameters,
+    "elements": _elements,
+    "bonds": _bonds,
+    "simulation": _simulation,
+}
+#: Sections a model file must have.
+REQUIRED = ("elements", "bonds")
+
+
+def loads_graph(text: str, *, source: str = "<string>") -> tuple[BondGraph, SimulationSettings]:
+    """The bond graph and settings in model-file ``text``; one :class:`ModelError` with every problem."""
+    default_name = Path(source).stem if not source.startswith("<") else "model"
+    build = Build(BondGraph(name=default_name or "model"))
+    root, build.problems = compose(text)
+    if root is None and not build.problems:
+        build.problem(f"the file is empty; a model is a mapping of sections ({', '.join(SECTIONS)})")
+    elif root is not None and not isinstance(root, Map):
+        build.problem(f"a model file is a mapping of sections ({', '.join(SECTIONS)}), not {describe(root)}",
+                      "", root.line)
+    elif isinstance(root, Map):
+        _read_sections(root, build)
+    if build.problems:
+        raise ModelError(_in_order(build.problems), source=source)
+    return build.graph, build.settings
+
+
+def load_graph(path: str | Path) -> tuple[BondGraph, SimulationSettings]:
+    """The bond graph and settings in the model file at ``path`` (see :func:`loads_graph`)."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ModelError("no such file", source=str(path)) from None
+    except IsADirectoryError:
+        raise ModelError("is a directory, not a model file", source=str(path)) from None
+    except UnicodeDecodeError as error:
+        raise ModelError(f"not UTF-8 text ({error.reason} at byte {error.start})", source=str(path)) from None
+    except OSError as error:
+        raise ModelError(f"cannot read the file: {error.strerror or error}", source=str(path)) from None
+    return loads_graph(text, source=str(path))
+
+
+def _read_sections(root: Map, build: Build) -> None:
+    for first, again in root.duplicates():
+        build.problem(f"given twice (first on line {first.line})", f"section '{again.key}'", again.line)
+    for entry in root.unique():
+        if entry.key not in SECTIONS:
+            build.problem(f"unknown section (known: {', '.join(SECTIONS)})", f"section '{entry.key}'", entry.line)
+    for key in REQUIRED:
+        if key not in root:
+            build.problem(f"the model has no '{key}' section")
+            build.unusable.add(key)
+    for key, handler in SECTIONS.items():
+        node = root.get(key)
+        if node is not None:
+            handler(node, build)
+    if not build.unusable:
+        build.problems += _graph_problems(build)
+    build.problems += parameter_cycles(build.graph)
+
+
+def _graph_problems(build: Build) -> list[Problem]:
+    """The graph's own problems, less "not an element" for elements whose declaration already failed."""
+    noise = {f"'{name}' is not an element" for name in build.broken}
+    return [p for p in build.graph.problems()
+            if p.message not in noise and not any(p.message.startswith(f"'{n}' in '") for n in build.broken)]
+
+
+def parameter_cycles(graph: BondGraph) -> list[Problem]:
+    """A problem for every cycle among the parameters' definitions (``a: b``, ``b: a``), each once.
+
+    Only the names used are followed, nothing is evaluated, so every cycle is found even where a
+    value could not be computed until overrides are applied.
+    """
+    found: list[Problem] = []
+    seen: set[frozenset[str]] = set()
+    state: dict[str, int] = {}  # 1: on the current path, 2: done
+    path: list[str] = []
+
+    def visit(name: str) -> None:
+        state[name] = 1
+        path.append(name)
+        for used in sorted(graph.parameters[name].names()):
+            if used not in graph.parameters:
+                continue
+            if state.get(used) == 1:
+                cycle = path[path.index(used):] + [used]
+                if frozenset(cycle) not in seen:
+                    seen.add(frozenset(cycle))
+                    found.append(Problem(f"parameters depend on each other in a cycle: {' -> '.join(cycle)}",
+                                         f"parameter '{used}'", graph.parameter_lines.get(used)))
+            elif used not in state:
+                visit(used)
+        path.pop()
+        state[name] = 2
+
+    for name in graph.parameters:
+        if name not in state:
+            visit(name)
+    return found
+
+
+def _in_order(problems: list[Problem]) -> list[Problem]:
+    """Problems by line (those without a line last), each once."""
+    unique = list(dict.fromkeys(problems))
+    return sorted(unique, key=lambda p: (p.line is None, p.line or 0))

@@ -1,0 +1,1 @@
+"""Simulation: the Model API, integration of compiled systems, results."""

@@ -1,0 +1,155 @@
+"""A model: a bond graph with parameters and simulation defaults, derived, compiled and simulated.
+
+``Model.simulate`` evaluates the parameters (after overrides), compiles the right-hand side once
+per model structure (cached on disk by the content hash, so a changed parameter never recompiles)
+and integrates. Derivation (sympy) is only run when the compiled code is not in the cache.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import replace
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from powerbond.errors import ModelError, Problem, SimulationError
+from powerbond.expr import evaluate
+from powerbond.graph import BondGraph, Kind, resolve_parameters
+from powerbond.modelfile import SimulationSettings, load_graph
+
+from .result import Result
+
+CODE_VERSION = "1"
+DEFAULT_T_END = 10.0
+DEFAULT_METHOD = "LSODA"
+FIXED_STEP = ("rk4", "euler-si")
+
+
+class Model:
+    """``Model(graph, settings=…)``; ``powerbond.load(path)`` builds one from a model file."""
+
+    def __init__(self, graph: BondGraph, *, settings: SimulationSettings | None = None, source: str | None = None):
+        graph.check()
+        self.graph = graph
+        self.settings = settings or SimulationSettings()
+        self.source = source
+        self._compiled = {}
+
+    @classmethod
+    def from_file(cls, path: str | Path) -> "Model":
+        graph, settings = load_graph(path)
+        return cls(graph, settings=settings, source=str(path))
+
+    @property
+    def name(self) -> str:
+        return self.graph.name
+
+    # -- derivation ---------------------------------------------------------------------------
+    @cached_property
+    def equations(self):
+        from powerbond.equations import derive_equations
+
+        return derive_equations(self.graph)
+
+    def causality(self):
+        return self.equations.causality
+
+    def equations_text(self, *, latex: bool = False) -> str:
+        from powerbond.equations.display import equations_latex, equations_text
+
+        return equations_latex(self.equations) if latex else equations_text(self.equations)
+
+    @cached_property
+    def key(self) -> str:
+        """Content hash of the structure and laws (parameter values excluded)."""
+        text = json.dumps({"graph": self.graph.canonical(), "code": CODE_VERSION}, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+    def compiled(self, *, backend: str = "auto"):
+        """The compiled right-hand side (C where a compiler exists, else Python, with a warning)."""
+        if backend not in self._compiled:
+            from powerbond.codegen import load_cached
+
+            system = load_cached(self.key) if backend in ("auto", "c") else None
+            if system is None:
+                from powerbond.codegen import compile_program
+
+                system = compile_program(self.equations.program, key=self.key, backend=backend)
+            self._compiled[backend] = system
+        return self._compiled[backend]
+
+    # -- values ---------------------------------------------------------------------------------
+    def parameter_values(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
+        return resolve_parameters(self.graph.parameters, overrides, lines=self.graph.parameter_lines)
+
+    def initial_state(self, state_names, values: dict[str, float]) -> np.ndarray:
+        x0 = []
+        for name in state_names:
+            owner, _, variable = name.rpartition(".")
+            element = self.graph.elements[owner]
+            law = element.laws.get(f"{variable}0")
+            try:
+                x0.append(0.0 if law is None else evaluate(law, values))
+            except ValueError as error:
+                raise ModelError(Problem(f"cannot evaluate {variable}0: {error}", f"element '{owner}'", element.line)) from None
+        return np.array(x0, dtype=float)
+
+    # -- simulation -----------------------------------------------------------------------------
+    def simulate(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
+                 params: dict[str, float] | None = None, output_dt: float | None = None,
+                 rtol: float | None = None, atol: float | None = None, backend: str = "auto") -> Result:
+        """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up."""
+        from .integrate import integrate
+
+        settings = self.settings
+        t_end = float(t_end if t_end is not None else settings.t_end or DEFAULT_T_END)
+        method = (method or settings.method or DEFAULT_METHOD)
+        if t_end <= 0:
+            raise ModelError(Problem(f"t_end must be positive, not {t_end}", "simulation"))
+        output_dt = float(output_dt or settings.output_dt or t_end / 1000)
+        dt = dt or settings.dt
+        if method.lower() in FIXED_STEP and dt is None:
+            dt = output_dt / 10
+        values = self.parameter_values(params)
+        system = self.compiled(backend=backend)
+        x0 = self.initial_state(system.state_names, values)
+        p = np.array([values[name] for name in system.parameter_names], dtype=float)
+        run = integrate(system, x0=x0, params=p, t_end=t_end, method=method, dt=dt, output_dt=output_dt,
+                        rtol=rtol or settings.rtol or 1e-6, atol=atol or settings.atol or 1e-9)
+        result = self._result(system, run)
+        if not run.success:
+            states = dict(zip(system.state_names, map(float, run.fail_state))) if run.fail_state is not None else {}
+            raise SimulationError(f"{self.name}: {run.message}", time=run.fail_time, states=states, partial=result)
+        return result
+
+    def _result(self, system, run) -> Result:
+        storage = [f"{name}.{'p' if e.kind is Kind.I else 'q'}" for name, e in self.graph.elements.items() if e.kind.is_storage]
+        one_ports = [name for name, e in self.graph.elements.items() if e.kind.is_one_port]
+        return Result(t=np.asarray(run.t), states=np.asarray(run.x), outputs=np.asarray(run.y),
+                      state_names=tuple(system.state_names), output_names=tuple(system.output_names),
+                      storage_names=tuple(storage), element_names=tuple(one_ports), method=run.method,
+                      success=run.success, message=run.message)
+
+    def linearize(self, *, params: dict[str, float] | None = None, at: dict[str, float] | None = None, t: float = 0.0):
+        """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``)."""
+        from powerbond.equations.linearize import linearize
+
+        values = self.parameter_values(params)
+        names = self.equations.state_names
+        x = self.initial_state(names, values)
+        for name, value in (at or {}).items():
+            if name not in names:
+                raise ModelError(Problem(f"no such state (states: {', '.join(names)})", f"operating point '{name}'"))
+            x[names.index(name)] = float(value)
+        return linearize(self.equations, values, x, time=t)
+
+    def with_settings(self, **changes) -> "Model":
+        return Model(self.graph, settings=replace(self.settings, **changes), source=self.source)
+
+
+def load(path: str | Path) -> Model:
+    """Load a model file (YAML) into a :class:`Model`; bad input raises :class:`ModelError`."""
+    return Model.from_file(path)

@@ -1,0 +1,76 @@
+"""Simulation results: time, states, and per element its effort, flow and power (into the element).
+
+Columns (docs/conventions.md §1): ``t``; every storage element's state (``body.p``, ``spring.q``;
+dependent storage elements too, computed from the imposed variable); for every one-port element
+``NAME.e``, ``NAME.f`` and ``NAME.power`` (e·f oriented into the element: a source that delivers
+power shows negative power, so the one-port powers sum to zero at every sample); optionally every
+bond's ``bondN.e``, ``bondN.f`` and ``bondN.power`` (tail → head).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass
+class Result:
+    t: np.ndarray
+    states: np.ndarray
+    outputs: np.ndarray
+    state_names: tuple[str, ...]
+    output_names: tuple[str, ...]
+    storage_names: tuple[str, ...]
+    element_names: tuple[str, ...]
+    method: str
+    success: bool = True
+    message: str = ""
+
+    def __post_init__(self):
+        self._state_index = {name: i for i, name in enumerate(self.state_names)}
+        self._output_index = {name: i for i, name in enumerate(self.output_names)}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name == "t":
+            return self.t
+        if name in self._state_index:
+            return self.states[:, self._state_index[name]]
+        if name in self._output_index:
+            return self.outputs[:, self._output_index[name]]
+        if name.endswith(".power") and name.startswith("bond"):
+            stem = name[: -len(".power")]
+            return self[stem + ".e"] * self[stem + ".f"]
+        raise KeyError(f"no signal '{name}' (signals: {', '.join(self.columns()[:20])}, …)")
+
+    def columns(self, *, bonds: bool = False) -> list[str]:
+        names = ["t", *self.storage_names]
+        for element in self.element_names:
+            names += [f"{element}.e", f"{element}.f", f"{element}.power"]
+        if bonds:
+            count = sum(1 for name in self.output_names if name.startswith("bond") and name.endswith(".e"))
+            for number in range(1, count + 1):
+                names += [f"bond{number}.e", f"bond{number}.f", f"bond{number}.power"]
+        return names
+
+    def to_dataframe(self, *, bonds: bool = False):
+        import pandas as pd
+
+        return pd.DataFrame({name: self[name] for name in self.columns(bonds=bonds)})
+
+    def write(self, path: str | Path, *, bonds: bool = False) -> Path:
+        """Write CSV (``.csv``) or Parquet (``.parquet``)."""
+        path = Path(path)
+        frame = self.to_dataframe(bonds=bonds)
+        if path.suffix.lower() == ".parquet":
+            frame.to_parquet(path, index=False)
+        elif path.suffix.lower() == ".csv":
+            frame.to_csv(path, index=False, float_format="%.10g")
+        else:
+            raise ValueError(f"unknown output format '{path.suffix}' for {path}: use .csv or .parquet")
+        return path
+
+    def power_balance(self) -> np.ndarray:
+        """Σ of the one-port powers at every sample [W]: zero for a correct bond graph."""
+        return np.sum([self[f"{name}.power"] for name in self.element_names], axis=0)

@@ -1,0 +1,17 @@
+# expect: line 10: element 'body', inertia: bad expression: unexpected end of expression at column 7
+name: quarter
+parameters:
+  m: 250         # body mass [kg]
+  k: 16000       # stiffness [N/m]
+  c: 1000        # damping [N s/m]
+elements:
+  road:   {type: Sf, flow: "0.05*sin(2*pi*t)"}
+  wheel:  {type: '1'}
+  body:   {type: I, inertia: "m*(1 +"}
+  spring: {type: C, stiffness: k}
+  damper: {type: R, resistance: c}
+bonds:
+  - [road, wheel]
+  - [wheel, body]
+  - [wheel, spring]
+  - [wheel, damper]

@@ -1,0 +1,3 @@
+# expect: line 2: a model file is a mapping of sections
+- road
+- wheel
