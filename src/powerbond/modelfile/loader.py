@@ -238,34 +238,31 @@ def _graph_problems(build: Build) -> list[Problem]:
 def parameter_cycles(graph: BondGraph) -> list[Problem]:
     """A problem for every cycle among the parameters' definitions (``a: b``, ``b: a``), each once.
 
-    Only the names used are followed, nothing is evaluated, so every cycle is found even where a
-    value could not be computed until overrides are applied.
+    Only the names used are followed (depth first, without recursion), nothing is evaluated, so a
+    cycle is found even where a value could not be computed until overrides are applied.
     """
     found: list[Problem] = []
     seen: set[frozenset[str]] = set()
-    state: dict[str, int] = {}  # 1: on the current path, 2: done
-    path: list[str] = []
-
-    def visit(name: str) -> None:
-        state[name] = 1
-        path.append(name)
-        for used in sorted(graph.parameters[name].names()):
-            if used not in graph.parameters:
-                continue
-            if state.get(used) == 1:
+    done: set[str] = set()
+    for start in graph.parameters:
+        if start in done:
+            continue
+        path = [start]
+        pending = [iter(sorted(graph.parameters[start].names()))]
+        while pending:
+            used = next(pending[-1], None)
+            if used is None:
+                done.add(path.pop())
+                pending.pop()
+            elif used in path:
                 cycle = path[path.index(used):] + [used]
                 if frozenset(cycle) not in seen:
                     seen.add(frozenset(cycle))
                     found.append(Problem(f"parameters depend on each other in a cycle: {' -> '.join(cycle)}",
                                          f"parameter '{used}'", graph.parameter_lines.get(used)))
-            elif used not in state:
-                visit(used)
-        path.pop()
-        state[name] = 2
-
-    for name in graph.parameters:
-        if name not in state:
-            visit(name)
+            elif used in graph.parameters and used not in done:
+                path.append(used)
+                pending.append(iter(sorted(graph.parameters[used].names())))
     return found
 
 

@@ -106,6 +106,10 @@ def describe(node: Node | None) -> str:
     return f"a YAML {type(value).__name__} ({node.text!r})"
 
 
+#: Nesting a model file never needs; deeper text is refused before Python's recursion limit is reached.
+MAX_DEPTH = 100
+
+
 def compose(text: str) -> tuple[Node | None, list[Problem]]:
     """The tree of ``text`` (``None`` if it holds no document) and the problems met reading it."""
     try:
@@ -114,10 +118,15 @@ def compose(text: str) -> tuple[Node | None, list[Problem]]:
         return None, [_syntax_problem(error)]
     except yaml.YAMLError as error:  # e.g. a ReaderError for a character YAML does not allow
         return None, [Problem(f"YAML error: {' '.join(str(error).split())}")]
+    except RecursionError:
+        return None, [Problem(f"the YAML is nested too deeply (more than {MAX_DEPTH} levels)")]
     if root is None:
         return None, []
     converter = _Converter()
-    tree = converter.convert(root)
+    try:
+        tree = converter.convert(root)
+    except RecursionError:
+        return None, [Problem(f"the YAML is nested too deeply (more than {MAX_DEPTH} levels)")]
     return tree, converter.problems
 
 
@@ -151,6 +160,8 @@ class _Converter:
         if key in self._active:
             self.problems.append(Problem("a YAML alias refers to itself", "", line))
             return Scalar(None, "", line)
+        if len(self._active) >= MAX_DEPTH:
+            raise RecursionError("too deep")
         self._active.add(key)
         if not isinstance(node, yaml.ScalarNode) and node.tag not in _PLAIN_TAGS:
             self.problems.append(Problem(f"the YAML tag {node.tag!r} is not allowed here", "", line))

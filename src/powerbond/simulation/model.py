@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import replace
 from functools import cached_property
 from pathlib import Path
 
@@ -26,6 +25,7 @@ CODE_VERSION = "1"
 DEFAULT_T_END = 10.0
 DEFAULT_METHOD = "LSODA"
 FIXED_STEP = ("rk4", "euler-si")
+METHODS = FIXED_STEP + ("LSODA", "RK45", "DOP853", "Radau", "BDF")
 
 
 class Model:
@@ -107,6 +107,8 @@ class Model:
         settings = self.settings
         t_end = float(t_end if t_end is not None else settings.t_end or DEFAULT_T_END)
         method = (method or settings.method or DEFAULT_METHOD)
+        if method.lower() not in {m.lower() for m in METHODS}:
+            raise ModelError(Problem(f"unknown method '{method}' (methods: {', '.join(METHODS)})", "simulation"))
         if t_end <= 0:
             raise ModelError(Problem(f"t_end must be positive, not {t_end}", "simulation"))
         output_dt = float(output_dt or settings.output_dt or t_end / 1000)
@@ -145,9 +147,6 @@ class Model:
                 raise ModelError(Problem(f"no such state (states: {', '.join(names)})", f"operating point '{name}'"))
             x[names.index(name)] = float(value)
         return linearize(self.equations, values, x, time=t)
-
-    def with_settings(self, **changes) -> "Model":
-        return Model(self.graph, settings=replace(self.settings, **changes), source=self.source)
 
 
 def load(path: str | Path) -> Model:

@@ -1,0 +1,184 @@
+"""The command line: ``powerbond check | equations | linearize | simulate | draw MODEL``.
+
+Exit codes: 0 ok; 2 bad input (one paragraph naming the culprit, never a traceback); 1 a run-time
+failure (a blow-up: the message gives the time and the states, and what was computed is written).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from functools import wraps
+
+import click
+
+from powerbond.errors import ModelError, PowerbondError, SimulationError
+
+BAD_INPUT, RUNTIME_FAILURE = 2, 1
+
+
+def _fail(message: str, code: int):
+    click.echo(f"error: {message}", err=True)
+    sys.exit(code)
+
+
+def guarded(command):
+    """Turn powerbond's errors into messages and exit codes; internal errors into exit 1."""
+
+    @wraps(command)
+    def wrapper(*args, **options):
+        try:
+            return command(*args, **options)
+        except ModelError as error:
+            _fail(str(error), BAD_INPUT)
+        except SimulationError as error:
+            _fail(str(error), RUNTIME_FAILURE)
+        except PowerbondError as error:
+            _fail(str(error), RUNTIME_FAILURE)
+        except Exception as error:  # an internal error: say so, keep the traceback for debugging
+            if os.environ.get("POWERBOND_DEBUG"):
+                raise
+            _fail(f"internal error ({type(error).__name__}: {error}); set POWERBOND_DEBUG=1 for the traceback",
+                  RUNTIME_FAILURE)
+
+    return wrapper
+
+
+def _assignments(pairs: tuple[str, ...], option: str) -> dict[str, float]:
+    values = {}
+    for pair in pairs:
+        name, sep, text = pair.partition("=")
+        if not sep or not name.strip():
+            raise ModelError(f"{option} {pair!r}: expected NAME=VALUE")
+        try:
+            values[name.strip()] = float(text)
+        except ValueError:
+            raise ModelError(f"{option} {pair!r}: {text!r} is not a number") from None
+    return values
+
+
+def _load(path: str):
+    from powerbond.simulation.model import load
+
+    return load(path)
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="powerbond")
+def main():
+    """powerbond: bond graph models of vehicles and powertrains — causality, equations, fast simulation."""
+
+
+model_argument = click.argument("model", type=click.Path(dir_okay=False))
+set_option = click.option("--set", "sets", multiple=True, metavar="NAME=VALUE", help="Override a parameter (repeatable).")
+
+
+@main.command()
+@model_argument
+@guarded
+def check(model):
+    """Validate MODEL: structure, expressions, names and causality."""
+    loaded = _load(model)
+    equations = loaded.equations
+    from powerbond.equations.display import causality_report
+
+    graph = loaded.graph
+    click.echo(f"{loaded.name}: ok — {len(graph.elements)} elements, {len(graph.bonds)} bonds, "
+               f"{len(equations.state_names)} states")
+    for line in causality_report(equations):
+        if line == "causality:":
+            break
+        click.echo(f"  {line}")
+
+
+@main.command()
+@model_argument
+@click.option("--latex", is_flag=True, help="Print LaTeX instead of plain text.")
+@guarded
+def equations(model, latex):
+    """Print the state equations of MODEL (with the causality report)."""
+    click.echo(_load(model).equations_text(latex=latex), nl=False)
+
+
+@main.command()
+@model_argument
+@set_option
+@click.option("--at", "at", multiple=True, metavar="STATE=VALUE", help="Operating point (default: the initial state).")
+@click.option("--time", "time", type=float, default=0.0, show_default=True, help="Time of the operating point [s].")
+@click.option("--json", "as_json", is_flag=True, help="Print one JSON object.")
+@guarded
+def linearize(model, sets, at, time, as_json):
+    """A, B, C, D of MODEL by exact differentiation; inputs are the sources, outputs the efforts and flows."""
+    import numpy as np
+
+    linear = _load(model).linearize(params=_assignments(sets, "--set"), at=_assignments(at, "--at"), t=time)
+    if as_json:
+        click.echo(json.dumps(linear.to_dict()))
+        return
+    with np.printoptions(precision=6, suppress=False, linewidth=120):
+        click.echo(f"states: {', '.join(linear.states)}\ninputs: {', '.join(linear.inputs)}")
+        for name in "ABCD":
+            click.echo(f"{name} =\n{getattr(linear, name)}")
+        click.echo("eigenvalues:")
+        for value in linear.eigenvalues():
+            click.echo(f"  {value.real:.6g} {'+' if value.imag >= 0 else '-'} {abs(value.imag):.6g}j")
+
+
+@main.command()
+@model_argument
+@click.option("--t-end", type=float, help="End time [s] (default: the file's simulation: section, else 10).")
+@click.option("--dt", type=float, help="Fixed step [s] for rk4 / euler-si.")
+@click.option("--method", help="rk4, euler-si, or a scipy method: LSODA (default), RK45, DOP853, Radau, BDF.")
+@click.option("--output-dt", type=float, help="Output interval [s] (default t_end/1000).")
+@click.option("--rtol", type=float, help="Relative tolerance of variable-step methods (default 1e-6).")
+@click.option("--atol", type=float, help="Absolute tolerance of variable-step methods (default 1e-9).")
+@set_option
+@click.option("--out", type=click.Path(dir_okay=False), help="Write the results: FILE.csv or FILE.parquet.")
+@click.option("--bonds", is_flag=True, help="Also write every bond's effort, flow and power.")
+@click.option("--plot", type=click.Path(dir_okay=False), help="Plot chosen signals to FILE.png.")
+@click.option("--signals", help="Comma-separated signals to plot (default: the states).")
+@click.option("--backend", type=click.Choice(["auto", "c", "python"]), default="auto", show_default=True)
+@guarded
+def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, out, bonds, plot, signals, backend):
+    """Simulate MODEL and write/plot the results."""
+    loaded = _load(model)
+    chosen = [s.strip() for s in signals.split(",") if s.strip()] if signals else None
+    if out and not out.lower().endswith((".csv", ".parquet")):
+        raise ModelError(f"--out {out}: use a .csv or .parquet file")
+    try:
+        result = loaded.simulate(t_end, dt=dt, method=method, params=_assignments(sets, "--set"),
+                                 output_dt=output_dt, rtol=rtol, atol=atol, backend=backend)
+    except SimulationError as error:
+        if error.partial is not None:
+            _write(error.partial, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
+        raise
+    _write(result, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
+    click.echo(f"{loaded.name}: simulated {result.t[-1]:g} s with {result.method}, {len(result.t)} samples"
+               + (f" → {out}" if out else "") + (f", plot → {plot}" if plot else ""))
+
+
+def _write(result, *, out, bonds, plot, signals, title):
+    if out:
+        result.write(out, bonds=bonds)
+    if plot:
+        from powerbond.simulation.plot import plot_result
+
+        plot_result(result, plot, signals=signals, title=title)
+
+
+@main.command()
+@model_argument
+@click.option("--out", type=click.Path(dir_okay=False), help="FILE.png, .svg, .pdf or .dot (default MODEL.png).")
+@guarded
+def draw(model, out):
+    """Draw MODEL as a bond graph (half-arrows for power, strokes for causality)."""
+    from powerbond.drawing import draw as draw_graph
+
+    loaded = _load(model)
+    path = draw_graph(loaded.graph, out or os.path.splitext(os.path.basename(model))[0] + ".png")
+    click.echo(f"{loaded.name}: drawn → {path}")
+
+
+if __name__ == "__main__":
+    main()
