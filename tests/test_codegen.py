@@ -86,7 +86,8 @@ def functions_program() -> Program:
             sp.Abs(x), sp.sign(x), sp.Min(x, y, 0.5), sp.Max(x, y), sp.floor(3 * x), sp.ceiling(3 * x),
             sp.Mod(x, 0.7), sp.atan2(y, x), sp.exp(x) * sp.log(y), sp.sqrt(y), sp.sin(x) + sp.cos(y) + sp.tan(x),
             sp.sinh(x) * sp.cosh(y) - sp.tanh(x), sp.asinh(x) + sp.atan(y), x**y, x**7 / y**3,
-            y**sp.Rational(-5, 2), sp.pi * sp.E * x + sp.Rational(2, 7), sp.Float("0.1") * y)
+            y**sp.Rational(-5, 2), sp.pi * sp.E * x + sp.Rational(2, 7), sp.Float("0.1") * y,
+            sp.Piecewise((1.0, sp.Xor(x > 0, y > 1, x > 2)), (-1.0, True)), sp.Heaviside(x))
     return Program(time=t, states=(x,), parameters=(y,), steps=(), derivatives=(sp.Integer(0),), outputs=outs)
 
 

@@ -105,6 +105,9 @@ def test_a_bad_parameter_does_not_also_make_its_users_unknown():
 def test_non_finite_number():
     error = problems_of(GOOD.replace("m: 2", "m: .inf"))
     assert "line 2: parameter 'm': a parameter must be a finite number, not .inf" in str(error)
+    error = problems_of(GOOD.replace("m: 2", "m: 1" + "0" * 400) + "simulation: {t_end: 1" + "0" * 400 + "}\n")
+    assert "line 2: parameter 'm': a parameter must be a finite number" in str(error)
+    assert "simulation setting 't_end': must be a positive number" in str(error)
 
 
 @pytest.mark.parametrize("section, value, message", [
@@ -195,3 +198,16 @@ def test_one_changed_character_never_crashes(position, character):
         loads_graph(GOOD[:position] + character + GOOD[position + 1:])
     except ModelError:
         pass
+
+
+def test_deeply_nested_yaml_is_a_problem_not_a_crash():
+    error = problems_of("simulation: " + "[" * 3000 + "]" * 3000 + "\n")
+    assert "nested too deeply" in str(error)
+
+
+def test_long_parameter_chain_and_several_cycles():
+    chain = "".join(f"  p{i}: p{i + 1}\n" for i in range(2000)) + "  p2000: 1\n  x: y\n  y: x\n  z: 2*z\n"
+    error = problems_of(GOOD.replace("  m: 2\n", "  m: 2\n" + chain))
+    cycles = [p for p in error.problems if "cycle" in p.message]
+    assert [p.where for p in cycles] == ["parameter 'x'", "parameter 'z'"]
+    assert "x -> y -> x" in cycles[0].message and "z -> z" in cycles[1].message

@@ -60,6 +60,10 @@ def _heaviside(v, half):
     return 1.0 if v > 0.0 else (0.0 if v < 0.0 else half)
 
 
+def _xor(*conditions):
+    return sum(1 for c in conditions if c) % 2 == 1
+
+
 def _norm(r):
     return math.sqrt(sum(v * v for v in r))
 
@@ -153,7 +157,8 @@ def _newton(f, ctx, u):
 
 
 NAMESPACE = {"math": math, "nan": NAN, "inf": INF, "_sign": _sign, "_mod": _mod, "_pow": _pow, "_fmin": _fmin,
-             "_fmax": _fmax, "_floor": _floor, "_ceil": _ceil, "_heaviside": _heaviside, "_newton": _newton}
+             "_fmax": _fmax, "_floor": _floor, "_ceil": _ceil, "_heaviside": _heaviside, "_xor": _xor,
+             "_newton": _newton}
 
 
 class PythonModule:

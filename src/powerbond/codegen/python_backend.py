@@ -92,7 +92,7 @@ class PyPrinter(PythonCodePrinter):
         return f"(not {self._print(expr.args[0])})"
 
     def _print_Xor(self, expr):
-        return "(" + " != ".join(f"bool({a})" for a in self._args(expr)) + ")"
+        return "_xor(" + ", ".join(self._args(expr)) + ")"
 
     def _print_Piecewise(self, expr):
         text = "nan"

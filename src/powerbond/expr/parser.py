@@ -122,7 +122,7 @@ class _Parser:
 
     def term(self) -> Expr:
         left = self.factor()
-        while self.at("*", "/"):
+        while self.at("*", "/", "%"):
             op = self.advance().text
             left = Binary(op, left, self.factor())
         return left

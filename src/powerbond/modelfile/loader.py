@@ -49,10 +49,11 @@ class Build:
     def expression(self, node: Node, where: str, *, what: str = "a law") -> Expr:
         """``node`` (a number or expression text) parsed and its calls checked; ``0`` after a problem."""
         if isinstance(node, Scalar) and node.is_number:
-            if not math.isfinite(float(node.value)):
+            number = _as_float(node.value)
+            if not math.isfinite(number):
                 self.problem(f"{what} must be a finite number, not {node.text}", where, node.line)
                 return parse("0")
-            return parse(repr(float(node.value)))
+            return parse(repr(number))
         if not (isinstance(node, Scalar) and isinstance(node.value, str)):
             self.problem(f"{what} must be a number or an expression, not {describe(node)}", where, node.line)
             return parse("0")
@@ -65,6 +66,13 @@ class Build:
         for message in calls:
             self.problem(message, where, node.line)
         return parse("0") if calls else expr
+
+
+def _as_float(value: int | float) -> float:
+    try:
+        return float(value)
+    except OverflowError:  # an int beyond any float
+        return math.inf
 
 
 Section = Callable[[Node, Build], None]

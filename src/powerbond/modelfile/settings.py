@@ -79,13 +79,13 @@ def _positive(node: Node) -> tuple[float | None, str | None]:
     Text that reads as a number is accepted, since YAML 1.1 reads ``1e-6`` as text.
     """
     number = None
-    if isinstance(node, Scalar) and node.is_number:
-        number = float(node.value)
-    elif isinstance(node, Scalar) and isinstance(node.value, str):
+    if isinstance(node, Scalar) and (node.is_number or isinstance(node.value, str)):
         try:
             number = float(node.value)
         except ValueError:
             number = None
+        except OverflowError:  # an int beyond any float
+            number = math.inf
     if number is None:
         return None, f"must be a positive number, not {describe(node)}"
     if not math.isfinite(number) or number <= 0:

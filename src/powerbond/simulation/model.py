@@ -72,8 +72,11 @@ class Model:
         """The compiled right-hand side (C where a compiler exists, else Python, with a warning)."""
         if backend not in self._compiled:
             from powerbond.codegen import load_cached
+            from powerbond.codegen.compile import find_compiler
 
             system = load_cached(self.key) if backend in ("auto", "c") else None
+            if system is not None and system.backend == "python" and backend != "python" and find_compiler():
+                system = None  # a compiler has appeared since the Python fallback was cached
             if system is None:
                 from powerbond.codegen import compile_program
 
