@@ -52,6 +52,8 @@ def test_conditionals():
 def test_functions():
     assert S("abs(x) + sign(x) + min(x, y) + max(x, y, 1)") == sympy.Abs(x) + sympy.sign(x) + sympy.Min(x, y) + sympy.Max(x, y, 1)
     assert S("floor(x) + ceil(x) + atan2(y, x)") == sympy.floor(x) + sympy.ceiling(x) + sympy.atan2(y, x)
+    assert float(S("atan2(y, x)").subs({x: -1.5, y: 0.5})) == pytest.approx(math.atan2(0.5, -1.5))
+    assert S("0 % 0") is sympy.nan and S("x if 1 else 1 % 0") == x
     assert S("clamp(x, 0, 1)") == sympy.Min(sympy.Max(x, 0), 1)
     assert S("exp(log(x))") == x
     assert S("road(t)", functions={"road": sympy.Function("road")}) == sympy.Function("road")(t)
@@ -95,7 +97,7 @@ def _extend(children):
         st.builds(Not, children),
         st.builds(IfElse, children, children, children),
         st.builds(Call, st.sampled_from(["sin", "cos", "atan", "tanh", "abs", "sign"]), st.tuples(children)),
-        st.builds(Call, st.sampled_from(["min", "max", "hypot", "atan2"]), st.tuples(children, children)),
+        st.builds(Call, st.sampled_from(["min", "max", "hypot"]), st.tuples(children, children)),
         st.builds(Call, st.just("clamp"), st.tuples(children, simple, simple)),
         st.builds(Call, st.just("floor"), st.tuples(simple)),
     )

@@ -39,6 +39,7 @@ import scipy.linalg
 from scipy.optimize import linear_sum_assignment
 
 from powerbond import Model
+from powerbond.errors import ModelError, SimulationError
 from powerbond.graph import C, GY, TF, BondGraph, I, One, R, Se, Zero
 
 RTOL = 1e-6
@@ -85,7 +86,10 @@ class Circuit:
     ground_direct: frozenset[str] = frozenset()  # branches to ground put straight on the 0-junction
 
     def add(self, kind: str, a: int, b: int, value: float) -> Branch:
-        count = sum(1 for br in self.branches if br.kind == kind) + 1
+        names = {br.name for br in self.branches}
+        count = 1
+        while f"{kind}{count}" in names:
+            count += 1
         branch = Branch(kind, f"{kind}{count}", a, b, float(value))
         self.branches.append(branch)
         return branch
@@ -172,6 +176,8 @@ def _draw(rng, *, source: bool, twoports: bool) -> Circuit:
             if True:
                 a, b = _pair(rng, circuit.nodes)
                 c, d = _pair(rng, circuit.nodes)
+                while {c, d} == {a, b}:  # both ports on one node pair: the two-port only pins v_a - v_b
+                    c, d = _pair(rng, circuit.nodes)
                 low, high = (0.5, 2.0) if kind == "TF" else (0.5, 5.0)
                 ratio = _log_uniform(rng, low, high) * (1 if rng.random() < 0.8 else -1)
                 circuit.twoports.append(TwoPort(kind, f"{kind}1", a, b, c, d, ratio))
@@ -179,8 +185,9 @@ def _draw(rng, *, source: bool, twoports: bool) -> Circuit:
         m, p = _pair(rng, circuit.nodes)
         series = _value(rng, "R") if rng.random() < 0.5 else None
         circuit.source = Source("src", m, p, 1.0, series)
-    # a node with a single connection would be a dangling branch (and a 0-junction of one bond)
-    for node in range(1, circuit.nodes + 1):
+    # a node with a single connection would be a dangling branch (and a 0-junction of one bond);
+    # every node, ground included, gets at least two
+    for node in range(circuit.nodes + 1):  # ground too: a single branch to ground carries nothing
         if circuit.degree()[node] < 2:
             other = int(rng.choice([k for k in range(circuit.nodes + 1) if k != node]))
             kind = str(rng.choice(kinds, p=weights))
@@ -431,6 +438,45 @@ def assert_same_response(circuit: Circuit, linear, system: MNA, s: complex) -> N
     assert not bad, f"{circuit.describe()} at s={s}: (powerbond, MNA) {bad}"
 
 
+# -- the MNA itself, and powerbond, against closed forms ------------------------------------------------
+def test_closed_form_rlc():
+    """C from node 1 to ground, R from 1 to 2, L from 2 to ground: L·C·λ² + R·C·λ + 1 = 0."""
+    c, r, l = 0.4, 2.0, 0.3
+    circuit = circuit_of(2, [("C", 1, 0, c), ("R", 1, 2, r), ("L", 2, 0, l)])
+    expected = np.roots([l * c, r * c, 1.0])
+    assert_same_spectrum(mna_eigenvalues(mna(circuit)), expected, "MNA")
+    _, linear, _ = check_spectrum(circuit)
+    assert_same_spectrum(linear.eigenvalues(), expected, "powerbond")
+
+
+@pytest.mark.parametrize("n", [2.5, -0.7])
+def test_closed_form_transformer(n):
+    """C on the primary, R on the secondary: the R appears as n²·R, λ = −1/(n²·R·C)."""
+    c, r = 0.4, 3.0
+    circuit = circuit_of(2, [("C", 1, 0, c), ("R", 2, 0, r)], twoports=[TwoPort("TF", "TF1", 1, 0, 2, 0, n)])
+    assert_same_spectrum(mna_eigenvalues(mna(circuit)), [-1 / (n * n * r * c)], "MNA")
+    check_spectrum(circuit)
+
+
+def test_closed_form_gyrator():
+    """R on the primary, C on the secondary: the C appears as an inductance r²·C, λ = −R/(r²·C)."""
+    c, r, ratio = 0.4, 3.0, 1.7
+    circuit = circuit_of(2, [("R", 1, 0, r), ("C", 2, 0, c)], twoports=[TwoPort("GY", "GY1", 1, 0, 2, 0, ratio)])
+    assert_same_spectrum(mna_eigenvalues(mna(circuit)), [-r / (ratio**2 * c)], "MNA")
+    check_spectrum(circuit)
+
+
+def test_closed_form_divider_dc():
+    """src (1 V, ground → 1), R1 from 1 to 2, R2 ‖ C from 2 to ground, L from 1 to 2 ... at DC the L
+    shorts R1: v2 = 1, the source current 1/R2."""
+    circuit = circuit_of(2, [("R", 1, 2, 2.0), ("R", 2, 0, 5.0), ("C", 2, 0, 0.3), ("L", 1, 2, 0.4)],
+                         source=Source("src", 0, 1, 1.0))
+    system = mna(circuit)
+    response = mna_response(circuit, system, 0)
+    assert response["src.f"] == pytest.approx(1 / 5.0) and response["C1.e"] == pytest.approx(1.0)
+    check_transfer(circuit)
+
+
 # -- random circuits ----------------------------------------------------------------------------------
 PLAIN_SEEDS = list(range(30))
 TWOPORT_SEEDS = list(range(100, 110))
@@ -446,3 +492,186 @@ def test_random_twoport_spectrum(seed):
     circuit = random_circuit(seed, twoports=True, source=seed % 2 == 0)
     assert circuit.twoports
     check_spectrum(circuit)
+
+
+FREQUENCIES = (0, 0.7j, 3.1j, 1 - 2j)
+
+
+def check_transfer(circuit: Circuit, frequencies=FREQUENCIES) -> None:
+    """DC gain (−C·A⁻¹·B + D) and H(s) = C(sI − A)⁻¹B + D of every element's e and f against MNA."""
+    _, linear, system = check_spectrum(circuit)
+    assert np.linalg.cond(linear.A) < 1e10 and np.linalg.cond(system.A) < 1e10, "no DC operating point"
+    for s in frequencies:
+        assert_same_response(circuit, linear, system, s)
+
+
+# random driven circuits with an invertible A (no capacitor-only cutset, no inductor-only loop)
+# (seed, with two-ports); 208 and 301 have a dependent storage element whose rate the source does not reach
+@pytest.mark.parametrize("seed, twoports", [(208, False), (212, False), (217, False), (221, False),
+                                            (301, True), (313, True), (314, True), (317, True)])
+def test_random_transfer(seed, twoports):
+    check_transfer(random_circuit(seed, source=True, twoports=twoports))
+
+
+def test_random_transfer_dependent_capacitor():
+    # C1 across the ideal source is dependent too; its flow c1·dU/dt is improper (no D can hold it), so
+    # DC only
+    check_transfer(random_circuit(207, source=True), frequencies=(0,))
+
+
+def test_random_transfer_dependent_twoport():
+    check_transfer(random_circuit(309, source=True, twoports=True))
+
+
+# -- named cases ----------------------------------------------------------------------------------------
+def circuit_of(nodes: int, branches, *, source=None, twoports=(), direct=()) -> Circuit:
+    circuit = Circuit(nodes, source=source, twoports=list(twoports), ground_direct=frozenset(direct))
+    for kind, a, b, value in branches:
+        circuit.add(kind, a, b, value)
+    return circuit
+
+
+NAMED = {
+    # three capacitors in a triangle of ungrounded nodes, each node loaded by a resistor: one C dependent
+    "capacitor_loop": circuit_of(3, [("C", 1, 2, 0.5), ("C", 2, 3, 0.3), ("C", 3, 1, 0.2),
+                                     ("R", 1, 0, 2.0), ("R", 2, 0, 3.0), ("R", 3, 0, 5.0), ("L", 1, 3, 0.7)]),
+    # the same triangle closed through ground
+    "capacitor_loop_grounded": circuit_of(2, [("C", 1, 2, 0.5), ("C", 2, 0, 0.3), ("C", 0, 1, 0.2),
+                                              ("R", 1, 0, 2.0), ("R", 2, 0, 3.0), ("L", 1, 2, 0.7)],
+                                          direct=("R1",)),
+    # L1 and L2 in series, nothing else at their middle node 2: one I dependent
+    "inductor_cutset": circuit_of(3, [("C", 1, 0, 0.4), ("R", 1, 0, 2.0), ("L", 1, 2, 0.3), ("L", 2, 3, 0.7),
+                                      ("R", 3, 0, 4.0), ("C", 3, 0, 0.25)], direct=("C1", "R2")),
+    # the subnetwork {2, 3} (two resistors in parallel) hangs on L1 and L2 only: a cutset of two inductors
+    # that is not a series chain
+    "inductor_cutset_mesh": circuit_of(3, [("C", 1, 0, 0.4), ("R", 1, 0, 2.0), ("L", 1, 2, 0.3), ("R", 2, 3, 1.5),
+                                           ("R", 3, 2, 2.5), ("L", 3, 0, 0.7)]),
+    # Wheatstone bridge R1..R5 fed through L1 from the capacitor C1: an algebraic loop
+    "resistor_bridge": circuit_of(4, [("C", 4, 0, 0.5), ("L", 4, 1, 0.2), ("R", 1, 2, 1.0), ("R", 1, 3, 2.0),
+                                      ("R", 2, 0, 3.0), ("R", 3, 0, 4.0), ("R", 2, 3, 5.0)]),
+    # two capacitors in parallel from node 1 to ground: one dependent
+    "capacitor_parallel": circuit_of(2, [("C", 1, 0, 0.4), ("C", 1, 0, 0.15), ("R", 1, 0, 2.0), ("L", 1, 2, 0.3),
+                                         ("R", 2, 0, 4.0)], direct=("C2",)),
+    # two capacitors in parallel between two ungrounded nodes
+    "capacitor_parallel_floating": circuit_of(2, [("C", 1, 2, 0.4), ("C", 1, 2, 0.15), ("R", 1, 0, 2.0),
+                                                  ("R", 2, 0, 4.0), ("L", 1, 0, 0.3)]),
+    # a primary inductor in series with a TF whose secondary has an inductor in series: one I dependent
+    "transformer_dependent": circuit_of(4, [("L", 3, 1, 0.2), ("L", 2, 4, 0.9), ("R", 4, 0, 3.0)],
+                                        source=Source("src", 0, 3, 1.0, 1.5),
+                                        twoports=[TwoPort("TF", "TF1", 1, 0, 2, 0, 2.5)]),
+    # a driven RC primary coupled by a TF (negative ratio: a sign error shows) to an L–(R ‖ C) secondary
+    "transformer_coupled": circuit_of(3, [("C", 1, 0, 0.6), ("L", 2, 3, 0.45), ("R", 3, 0, 2.5), ("C", 3, 0, 0.2)],
+                                      source=Source("src", 0, 1, 1.0, 1.3),
+                                      twoports=[TwoPort("TF", "TF1", 1, 0, 2, 0, -1.6)]),
+    # an armature (R, L) driving a gyrator whose other side is an inertia (C) with friction (R): dc motor
+    "gyrator_motor": circuit_of(3, [("R", 1, 2, 1.2), ("L", 2, 0, 0.05), ("C", 3, 0, 0.4), ("R", 3, 0, 8.0)],
+                                source=Source("src", 0, 1, 1.0),
+                                twoports=[TwoPort("GY", "GY1", 2, 0, 3, 0, 0.8)], direct=("C1",)),
+}
+
+EXPECTED_STATES = {"capacitor_loop": 3, "capacitor_loop_grounded": 3, "inductor_cutset": 3,
+                   "inductor_cutset_mesh": 2, "resistor_bridge": 2, "capacitor_parallel": 2,
+                   "capacitor_parallel_floating": 2, "transformer_dependent": 1, "gyrator_motor": 2,
+                   "transformer_coupled": 3}
+
+
+@pytest.mark.parametrize("name", list(NAMED))
+def test_named_spectrum(name):
+    circuit = NAMED[name]
+    model, linear, _ = check_spectrum(circuit)
+    assert len(linear.states) == EXPECTED_STATES[name]
+    equations = model.equations
+    if name in ("capacitor_loop", "capacitor_loop_grounded", "capacitor_parallel", "capacitor_parallel_floating"):
+        assert len(equations.dependent) == 1 and equations.dependent[0].startswith("C")
+    if name in ("inductor_cutset", "inductor_cutset_mesh", "transformer_dependent"):
+        assert len(equations.dependent) == 1 and equations.dependent[0].startswith("L")
+    if name == "resistor_bridge":
+        assert equations.loops and not equations.dependent
+
+
+@pytest.mark.parametrize("name", [
+    "gyrator_motor",
+    "transformer_coupled",
+    "transformer_dependent",
+])
+def test_named_transfer(name):
+    check_transfer(NAMED[name])
+
+
+# -- regressions: minimal cases of bugs this comparison found (all fixed) --------------------------------------------------------------
+def _graph(elements, bonds) -> BondGraph:
+    g = BondGraph(name="repro")
+    for element in elements:
+        g.add(element)
+    for tail, head in bonds:
+        g.connect(tail, head)
+    return g
+
+
+def test_repro_floating_parallel_capacitors():
+    """Ca ∥ Cb between two ungrounded nodes n1, n2, each loaded by a resistor to ground.
+
+    One state, Cb dependent, λ = −1/((Ra + Rb)(ca + cb)). powerbond gives both C integral causality
+    (the parallel pair is only seen once n1 or n2 has an effort, which comes later from a resistor),
+    needs an arbitrary bond choice, and builds a one-unknown loop with a zero Jacobian.
+    """
+    ca, cb, ra, rb = 0.4, 0.15, 2.0, 4.0
+    g = _graph([Zero("n1"), Zero("n2"), One("ja"), One("jb"), C("Ca", compliance=ca), C("Cb", compliance=cb),
+                R("Ra", resistance=ra), R("Rb", resistance=rb)],
+               [("n1", "ja"), ("ja", "n2"), ("ja", "Ca"), ("n1", "jb"), ("jb", "n2"), ("jb", "Cb"),
+                ("n1", "Ra"), ("n2", "Rb")])
+    model = Model(g)
+    linear = model.linearize()
+    assert model.equations.dependent == ("Cb",)
+    np.testing.assert_allclose(linear.eigenvalues(), [-1 / ((ra + rb) * (ca + cb))], rtol=1e-9)
+
+
+def _dependent_with_numeric_loop() -> Circuit:
+    """A complete resistor graph on 6 nodes (ground included: 15 resistors, a 4-unknown numeric loop),
+    L1–L2 in series through node 6 (L2 dependent) and C1 on node 2."""
+    circuit = Circuit(6)
+    values = iter(np.linspace(1.0, 3.0, 15))
+    for a in range(6):
+        for b in range(a + 1, 6):
+            circuit.add("R", a, b, float(next(values)))
+    circuit.add("L", 1, 6, 0.3)
+    circuit.add("L", 6, 0, 0.5)
+    circuit.add("C", 2, 0, 0.4)
+    return circuit
+
+
+def test_repro_dependent_with_numeric_loop():
+    # eliminate_dependent's steps are put before all other steps, but the independent rates they use
+    # depend on the unknowns of an ImplicitBlock (a loop of > 3 unknowns) that is solved later; the
+    # generated Python rhs raises UnboundLocalError, the C source does not compile (undeclared v16)
+    model, _, _ = check_spectrum(_dependent_with_numeric_loop())
+    assert model.equations.dependent == ("L2",)
+
+
+def test_dependent_with_symbolic_loop():
+    """The same structure with 5 nodes (a 3-unknown loop, solved symbolically) works."""
+    circuit = Circuit(5)
+    values = iter(np.linspace(1.0, 3.0, 10))
+    for a in range(5):
+        for b in range(a + 1, 5):
+            circuit.add("R", a, b, float(next(values)))
+    circuit.add("L", 1, 5, 0.3)
+    circuit.add("L", 5, 0, 0.5)
+    circuit.add("C", 2, 0, 0.4)
+    model, _, _ = check_spectrum(circuit)
+    assert model.equations.dependent == ("L2",)
+
+
+def test_repro_dependent_capacitor_input_matrix():
+    """Se –(1: R)– 0: Ca ∥ Cb. q̇a = ca/(ca + cb)·(U − qa/ca)/R: A = −1/(R(ca + cb)), B = ca/(R(ca + cb)).
+
+    powerbond's state equation is −0.25·Ca.q + src.e/2 − 0.375: right at src.e = 1, but the source's
+    value is substituted as a constant in the dependent Cb's flow, so ∂/∂src.e (B) is wrong.
+    """
+    ca, cb, r = 0.5, 1.5, 2.0
+    g = _graph([Se("src", 1.0), One("j"), R("R1", resistance=r), Zero("n"), C("Ca", compliance=ca),
+                C("Cb", compliance=cb)],
+               [("src", "j"), ("j", "R1"), ("j", "n"), ("n", "Ca"), ("n", "Cb")])
+    linear = Model(g).linearize()
+    np.testing.assert_allclose(linear.A, [[-1 / (r * (ca + cb))]], rtol=1e-12)
+    np.testing.assert_allclose(linear.B, [[ca / (r * (ca + cb))]], rtol=1e-12)

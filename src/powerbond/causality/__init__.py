@@ -1,5 +1,5 @@
 """Causality: which end of each bond sets its effort (SCAP), and the report of it."""
 
-from .assign import Causality, assign_causality
+from .assign import Causality, IncompleteCausality, assign_causality
 
-__all__ = ["Causality", "assign_causality"]
+__all__ = ["Causality", "IncompleteCausality", "assign_causality"]

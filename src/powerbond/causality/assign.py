@@ -34,6 +34,10 @@ class Causality:
         return self.effort_from[bond.index] == name
 
 
+class IncompleteCausality(ModelError):
+    """No causality completes the graph after the storage choices: some storage may need to be dependent."""
+
+
 class _Conflict(Exception):
     def __init__(self, node: str, origins: tuple[str, ...]):
         super().__init__(node)
@@ -147,8 +151,12 @@ def _conflict_error(graph: BondGraph, conflict: _Conflict) -> ModelError:
     return ModelError(Problem(message, f"{label} '{conflict.node}'", node.line if node else None), source=graph.name)
 
 
-def assign_causality(graph: BondGraph) -> Causality:
-    """Assign causality to every bond (sources → storage, integral preferred → resistors → arbitrary)."""
+def assign_causality(graph: BondGraph, *, derivative: frozenset[str] = frozenset()) -> Causality:
+    """Assign causality to every bond (sources → storage, integral preferred → resistors → arbitrary).
+
+    Storage elements named in ``derivative`` prefer derivative causality (used when integral
+    causality of all of them leaves a singular junction structure, docs/conventions.md §3.1).
+    """
     state = _Assignment(graph)
     elements = graph.elements
 
@@ -177,9 +185,10 @@ def assign_causality(graph: BondGraph) -> Causality:
         if state.effort_from[bond.index] is not None:
             continue
         integral = bond.other(name) if element.kind is Kind.I else name
-        derivative = name if element.kind is Kind.I else bond.other(name)
-        if not attempt(bond, integral, name) and not attempt(bond, derivative, name):
-            raise ModelError(Problem("causal conflict: neither integral nor derivative causality fits",
+        dependent = name if element.kind is Kind.I else bond.other(name)
+        order = (dependent, integral) if name in derivative else (integral, dependent)
+        if not any(attempt(bond, setter, name) for setter in order):
+            raise IncompleteCausality(Problem("causal conflict: neither integral nor derivative causality fits",
                                      f"element '{name}'", element.line), source=graph.name)
 
     for name, element in elements.items():
@@ -191,7 +200,7 @@ def assign_causality(graph: BondGraph) -> Causality:
         effort_out, flow_out = name, bond.other(name)
         preferred = (flow_out, effort_out) if "flow" in element.laws else (effort_out, flow_out)
         if not any(attempt(bond, setter, name) for setter in preferred):
-            raise ModelError(Problem("causal conflict: no causality fits this resistor", f"element '{name}'",
+            raise IncompleteCausality(Problem("causal conflict: no causality fits this resistor", f"element '{name}'",
                                      element.line), source=graph.name)
 
     arbitrary = []
@@ -199,7 +208,7 @@ def assign_causality(graph: BondGraph) -> Causality:
         if state.effort_from[bond.index] is not None:
             continue
         if not (attempt(bond, bond.tail, bond.tail) or attempt(bond, bond.head, bond.head)):
-            raise ModelError(Problem("causal conflict: no causality fits this bond", str(bond), bond.line),
+            raise IncompleteCausality(Problem("causal conflict: no causality fits this bond", str(bond), bond.line),
                              source=graph.name)
         arbitrary.append(bond.index)
 

@@ -5,10 +5,11 @@ p = m·ψ (or Φ⁻¹(ψ)) and its effort is the total time derivative
 
     e = dp/dt = (dp/dψ) · (Σ_j ∂ψ/∂x_j · dx_j/dt + ∂ψ/∂t),
 
-where dx_j/dt of the independent states depend on these efforts again. The efforts z of all
-dependent elements therefore solve z = M(x, t)·(φ(x, t, z)) — linear in z for any junction
-structure — which is solved symbolically (≤ 3 unknowns) or as an implicit block. A dependent
-capacitor is the dual: q = c·ψ(x, t), f = dq/dt.
+where dx_j/dt are the independent states' rates — bond variables of the program that depend on
+these efforts again. Each such effort becomes an implicit equation ``e − (dp/dψ)(…) = 0`` among
+the other assignments, so the ordinary loop machinery (``loops.py``) solves the efforts together
+with everything they feed: symbolically when small and linear, else numerically at run time. A
+dependent capacitor is the dual: q = c·ψ(x, t), f = dq/dt.
 """
 
 from __future__ import annotations
@@ -17,9 +18,7 @@ import sympy
 
 from powerbond.errors import ModelError, Problem
 
-from .derive import CausalForm
-from .laws import is_linear_in
-from .loops import SYMBOLIC_LIMIT, Loop
+from .derive import CausalForm, Node
 from .program import Assign, ImplicitBlock, Step
 
 
@@ -32,37 +31,37 @@ def resolve(steps: list[Step]) -> dict[sympy.Symbol, sympy.Expr]:
     return resolved
 
 
-def eliminate_dependent(form: CausalForm, steps: list[Step]) -> tuple[list[Step], Loop | None]:
-    """Steps that compute the efforts (flows) of dependent inertias (capacitors) from the states."""
+class UnsupportedDependent(ModelError):
+    """A dependent element whose imposed variable cannot be differentiated symbolically."""
+
+
+def dependent_nodes(form: CausalForm, steps: list[Step]) -> list[Node]:
+    """One implicit node per dependent storage element: its effort (I) or flow (C).
+
+    ``steps`` are the ordered assignments without these nodes (loops already solved); the imposed
+    variable ψ is resolved through them down to states, parameters and ``t``.
+    """
     dependent = [s for s in form.storage.values() if not s.integral]
     if not dependent:
-        return [], None
+        return []
     resolved = resolve(steps)
     opaque = {u for step in steps if isinstance(step, ImplicitBlock) for u in step.unknowns}
-    independent = [s for s in form.storage.values() if s.integral]
-    rates = {s.symbol: s.input.xreplace(resolved) for s in independent}
-    unknowns = [s.output for s in dependent]
-    residuals = []
+    rates = {s.symbol: s.input for s in form.storage.values() if s.integral}
+    outputs = {s.output for s in dependent}
+    nodes = []
     for storage in dependent:
         psi = storage.input.xreplace(resolved)
-        if psi.free_symbols & (set(unknowns) | opaque):
+        if psi.free_symbols & (outputs | opaque):
             element = form.graph.elements[storage.name]
-            raise ModelError(Problem(
-                "derivative causality whose imposed variable depends on other efforts through an algebraic "
-                "loop or another dependent element is not supported; add a compliance or resistance",
+            raise UnsupportedDependent(Problem(
+                "derivative causality whose imposed variable depends on an algebraic loop solved numerically or on another "
+                "dependent element is not supported; add a compliance or a resistance",
                 f"element '{storage.name}'", element.line))
-        rate = sum((sympy.diff(psi, state) * rate for state, rate in rates.items()), sympy.diff(psi, form.time))
-        slope = sympy.diff(storage.stored_from_output, storage.input).xreplace({storage.input: psi})
-        residuals.append(storage.output - slope * rate)
-    names = tuple(s.name for s in dependent)
-    symbols = tuple(str(u) for u in unknowns)
-    linear = all(is_linear_in(r, unknowns) for r in residuals)
-    if linear and len(unknowns) <= SYMBOLIC_LIMIT:
-        matrix = sympy.Matrix([[sympy.diff(r, u) for u in unknowns] for r in residuals])
-        zero = {u: sympy.Integer(0) for u in unknowns}
-        solution = matrix.LUsolve(sympy.Matrix([-r.xreplace(zero) for r in residuals]))
-        steps_out = [Assign(u, sympy.together(v)) for u, v in zip(unknowns, solution)]
-        return steps_out, Loop(names, symbols, "symbolic", True)
-    jacobian = tuple(tuple(sympy.diff(r, u) for u in unknowns) for r in residuals)
-    block = ImplicitBlock(tuple(unknowns), (), tuple(residuals), jacobian, label=", ".join(names))
-    return [block], Loop(names, symbols, "numeric", linear)
+        rate = sympy.diff(psi, form.time)
+        for state, state_rate in rates.items():
+            slope = sympy.diff(psi, state)
+            if slope != 0:
+                rate += slope * state_rate
+        gain = sympy.diff(storage.stored_from_output, storage.input).xreplace({storage.input: psi})
+        nodes.append(Node(storage.output, storage.output - gain * rate, storage.name, implicit=True))
+    return nodes

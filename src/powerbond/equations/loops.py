@@ -22,6 +22,34 @@ from .program import Assign, ImplicitBlock, Step
 SYMBOLIC_LIMIT = 3
 
 
+class SingularLoop(Exception):
+    """An algebraic loop whose equations are singular whatever the values: a hidden constraint."""
+
+    def __init__(self, elements: tuple[str, ...]):
+        self.elements = elements
+        super().__init__(f"the algebraic loop through {', '.join(elements)} is singular for any parameter values "
+                         "(a loop of capacitors or a cutset of inductors closed through junctions, or an ill-posed "
+                         "junction structure)")
+
+
+def _is_singular(jacobian: list[list[sympy.Expr]]) -> bool:
+    """The loop's Jacobian is singular at two random points (structurally singular)."""
+    import numpy as np
+
+    symbols = sorted({s for row in jacobian for d in row for s in d.free_symbols}, key=str)
+    rng = np.random.default_rng(20261213)
+    for _ in range(2):
+        point = {s: sympy.Float(float(v)) for s, v in zip(symbols, rng.uniform(0.6, 1.7, len(symbols)))}
+        try:
+            matrix = np.array([[float(d.xreplace(point)) for d in row] for row in jacobian], dtype=float)
+        except (TypeError, ValueError):
+            return False
+        scale = max(1.0, float(np.max(np.abs(matrix))))
+        if abs(np.linalg.det(matrix / scale)) > 1e-10:
+            return False
+    return True
+
+
 @dataclass(frozen=True)
 class Loop:
     """An algebraic loop (or an implicit law) as the report shows it."""
@@ -72,23 +100,24 @@ def _solve_loop(members: list[Node], ids: list[int], edges: list[tuple[int, int]
     elements = tuple(dict.fromkeys(node.element for node in members))
     names = tuple(str(u) for u in unknowns)
     linear = all(is_linear_in(r, unknowns) for r in substituted)
+    jacobian = [[sympy.diff(r, u) for u in unknowns] for r in substituted]
+    if _is_singular(jacobian):
+        raise SingularLoop(elements)
     inner_steps = [Assign(node.target, node.expr) for node in inner]
     if linear and len(unknowns) <= SYMBOLIC_LIMIT:
-        matrix = sympy.Matrix([[sympy.diff(r, u) for u in unknowns] for r in substituted])
+        matrix = sympy.Matrix(jacobian)
         zero = {u: sympy.Integer(0) for u in unknowns}
         rhs = sympy.Matrix([-r.xreplace(zero) for r in substituted])
-        if matrix.det() != 0:
-            solution = matrix.LUsolve(rhs)
-            steps = [Assign(u, sympy.together(value)) for u, value in zip(unknowns, solution)]
-            return steps + inner_steps, Loop(elements, names, "symbolic", True)
-    jacobian = tuple(tuple(sympy.diff(r, u) for u in unknowns) for r in substituted)
+        solution = matrix.LUsolve(rhs)
+        steps = [Assign(u, sympy.together(value)) for u, value in zip(unknowns, solution)]
+        return steps + inner_steps, Loop(elements, names, "symbolic", True)
     # inside the block the inner assignments use private copies, re-assigned after it converges
     private = {node.target: sympy.Symbol(f"{node.target.name}~", real=True) for node in inner}
     block = ImplicitBlock(
         unknowns=unknowns,
         inner=tuple(Assign(private[node.target], node.expr.xreplace(private)) for node in inner),
         residuals=tuple(r.xreplace(private) for r in residuals),
-        jacobian=jacobian,
+        jacobian=tuple(tuple(row) for row in jacobian),
         label=", ".join(elements),
     )
     return [block] + inner_steps, Loop(elements, names, "numeric", linear)

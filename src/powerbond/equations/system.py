@@ -13,14 +13,15 @@ from functools import cached_property
 
 import sympy
 
-from powerbond.causality import Causality, assign_causality
+from powerbond.causality import Causality, IncompleteCausality, assign_causality
+from powerbond.errors import ModelError, Problem
 from powerbond.graph import BondGraph
 
 from .breakpoints import find_breakpoints
-from .dependent import eliminate_dependent, resolve
+from .dependent import UnsupportedDependent, dependent_nodes, resolve
 from .derive import CausalForm
 from .jacobian import forward_jacobian
-from .loops import Loop, order_steps
+from .loops import Loop, SingularLoop, order_steps
 from .program import Assign, Program
 
 
@@ -39,7 +40,6 @@ class Equations:
     form: CausalForm
     program: Program
     loops: list[Loop] = field(default_factory=list)
-    dependent_loop: Loop | None = None
 
     @property
     def state_names(self) -> tuple[str, ...]:
@@ -78,11 +78,7 @@ class Equations:
 def derive_equations(graph: BondGraph) -> Equations:
     """Causality, assignments, loops, dependent storage, outputs → :class:`Equations`."""
     graph.check()
-    causality = assign_causality(graph)
-    form = CausalForm(graph, causality)
-    steps, loops = order_steps(form.nodes)
-    dependent_steps, dependent_loop = eliminate_dependent(form, steps)
-    steps = dependent_steps + steps
+    causality, form, steps, loops = _causal_steps(graph)
 
     storage = list(form.storage.values())
     states = [s for s in storage if s.integral]
@@ -106,7 +102,45 @@ def derive_equations(graph: BondGraph) -> Equations:
         output_names=tuple(o.name for o in outputs),
         parameter_names=tuple(form.parameters),
     )
-    return Equations(graph, causality, form, program, loops, dependent_loop)
+    return Equations(graph, causality, form, program, loops)
+
+
+def _causal_steps(graph: BondGraph):
+    """Causality and ordered steps; a storage element whose integral causality leaves the junction
+    structure singular (a capacitor loop or inductor cutset closed through other junctions) is moved
+    to derivative causality (docs/conventions.md §3.1, step 5)."""
+    forced: frozenset[str] = frozenset()
+    while True:
+        outcome = _attempt(graph, forced)
+        if not isinstance(outcome, Exception):
+            return outcome
+        candidates = [name for name in reversed(graph.elements) if graph.elements[name].kind.is_storage
+                      and name not in forced]
+        fallback = None
+        for name in candidates:
+            trial = _attempt(graph, forced | {name})
+            if not isinstance(trial, Exception):
+                return trial
+            if fallback is None and isinstance(trial, SingularLoop):
+                fallback = name
+        if fallback is None:
+            raise ModelError(Problem(str(outcome), "causality"), source=graph.name) if isinstance(outcome, SingularLoop) else outcome
+        forced = forced | {fallback}
+
+
+def _attempt(graph: BondGraph, forced: frozenset[str]):
+    try:
+        causality = assign_causality(graph, derivative=forced)
+    except IncompleteCausality as error:
+        return error
+    form = CausalForm(graph, causality)
+    try:
+        steps, loops = order_steps(form.nodes)
+        if causality.dependent:
+            steps, loops = order_steps(form.nodes + dependent_nodes(form, steps))
+    except (SingularLoop, UnsupportedDependent) as error:
+        return error
+    return causality, form, steps, loops
 
 
 def _outputs(graph: BondGraph, form: CausalForm) -> list[Output]:

@@ -8,7 +8,7 @@ three arguments                            clamp(x, lo, hi) = min(max(x, lo), hi
 two or more arguments                      min max
 =========================================  =============================================
 
-``sign(0) == 0``. Callers may allow extra (user) functions, given as name -> arity.
+``sign(0) == 0``. ``atan2(0, 0)`` is 0 numerically (as in C) but ``nan`` in sympy. Callers may allow extra (user) functions, given as name -> arity.
 :func:`check_calls` lists what is wrong with the calls of an expression.
 """
 

@@ -4,7 +4,7 @@ Built with sympy constructors only (never sympify/parse_expr on text):
 
 * integer-valued numbers -> ``Integer``, others -> ``Float``; ``pi`` -> ``sympy.pi``;
   other names -> ``symbol_for(name)``;
-* ``%`` -> ``Mod``, ``**`` -> ``Pow``; functions -> their sympy builders (``functions`` first);
+* ``%`` -> ``Mod`` (a literal ``x % 0`` -> ``nan``), ``**`` -> ``Pow``; functions -> their sympy builders (``functions`` first);
 * ``x if c else y`` -> ``Piecewise((x, c), (y, True))``;
 * comparisons -> relationals (a chain -> ``And``); ``and``/``or``/``not`` -> ``And``/``Or``/``Not``;
 * a condition used as a number -> ``Piecewise((1, cond), (0, True))``;
@@ -77,7 +77,10 @@ class _Builder:
             if node.op == "/":
                 return sp.Mul(left, sp.Pow(right, sp.Integer(-1)))
             if node.op == "%":
-                return sp.Mod(left, right)
+                try:
+                    return sp.Mod(left, right)
+                except ZeroDivisionError:  # a literal '% 0' (perhaps in a branch never taken)
+                    return sp.nan
             return sp.Pow(left, right)
         if isinstance(node, IfElse):
             return sp.Piecewise((self.number(node.body), self.condition(node.test)),

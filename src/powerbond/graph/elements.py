@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Mapping
 
-from powerbond.expr import Expr, parse
+from powerbond.expr import Expr, Number, parse
 
 
 class Kind(str, Enum):
@@ -130,7 +130,7 @@ def as_expr(value: Expr | str | float | int) -> Expr:
     if isinstance(value, bool):
         raise TypeError("a law must be a number or an expression, not a boolean")
     if isinstance(value, (int, float)):
-        return parse(repr(float(value)))
+        return Number(float(value))
     if isinstance(value, str):
         return parse(value)
     raise TypeError(f"a law must be a number or an expression, not {type(value).__name__}")
