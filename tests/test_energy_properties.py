@@ -350,12 +350,12 @@ LOOP_LINEAR = Spec(
      _port("R2", "R", "J1", tail=True, a=20.0), _port("R3", "R", "J2", a=5.0),
      _port("I4", "I", "J2", a=0.1, x0=0.2), _port("I5", "I", "J2", tail=True, a=0.3)))
 
-#: a nonlinear resistor field (numeric loop) between two integral storage elements, with a source
+#: a nonlinear resistor field through a GY (a numeric loop) driven by Sf, with a cubic C
 NONLINEAR_LOOP = Spec(
     (("J0", "1"), ("J1", "0"), ("J2", "1")), (Link("J0", "J1"), Link("J1", "J2", "GY", -1.5, "GY0")),
-    (_port("Sf0", "Sf", "J1", law="sine", a=0.8, b=3.0), _port("R1", "R", "J0", law="quadratic", a=2.0),
-     _port("C2", "C", "J0", law="cubic", a=5.0, b=2.0, x0=0.4), _port("R3", "R", "J1", tail=True, law="cubic", a=1.0, b=0.5),
-     _port("R4", "R", "J2", a=0.7), _port("I5", "I", "J2", tail=True, a=0.4, x0=-0.2)))
+    (_port("Sf0", "Sf", "J0", tail=True, a=0.8, b=3.0), _port("R1", "R", "J0", law="cubic", a=2.0, b=1.0),
+     _port("R2", "R", "J1", tail=True, law="cubic", a=1.0, b=0.5),
+     _port("C3", "C", "J2", law="cubic", a=5.0, b=2.0, x0=0.4), _port("R4", "R", "J2", law="quadratic", a=0.7)))
 
 
 # ---------------------------------------------------------------------------------------------------
