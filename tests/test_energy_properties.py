@@ -297,8 +297,9 @@ def graph_specs(draw, *, passive=("I", "C", "R"), nonlinear=True, sources=False,
     for junction in names:
         while degree[junction] < 2:
             hang(draw(st.sampled_from(storage_kinds)), junction)
-    if "R" in passive and not any(p.kind == "R" for p in ports):
-        hang("R", draw(st.sampled_from(names)))
+    for kind in passive:   # every kind of the family at least once: I and C make it oscillate, R dissipate
+        if not any(p.kind == kind for p in ports):
+            hang(kind, draw(st.sampled_from(names)))
     if sources:
         for _ in range(draw(st.sampled_from([1, 1, 2]))):
             hang(draw(st.sampled_from(["Se", "Sf"])), draw(st.sampled_from(names)))
@@ -490,7 +491,7 @@ def test_lossy_graph_with_sources_balances_energy(spec):
                   + np.max(energy))
     note(f"throughput {throughput:.6g}, max |residual| {np.max(np.abs(residual)):.3g}")
     assert throughput > 0
-    assert np.max(np.abs(residual)) <= 1e-3 * throughput
+    assert np.max(np.abs(residual)) <= 1e-4 * throughput
 
 
 # ---------------------------------------------------------------------------------------------------
