@@ -465,7 +465,7 @@ def test_lossless_graph_conserves_stored_energy(spec):
 def test_lossy_graph_with_sources_balances_energy(spec):
     spec, model = prepared(spec)
     rate = fastest_rate(model)
-    output_dt = min(5e-3, 0.2 / rate) if rate > 0 else 5e-3
+    output_dt = min(5e-3, 0.05 / rate) if rate > 0 else 5e-3   # the power decays at 2x the rate
     note(f"fastest rate {rate:.3g} 1/s, output_dt {output_dt:.3g} s")
     result = simulate(model, 2.0, method="LSODA", rtol=1e-10, atol=1e-12, output_dt=output_dt)
     t = result.t

@@ -24,8 +24,6 @@ from .result import Result
 CODE_VERSION = "1"
 DEFAULT_T_END = 10.0
 DEFAULT_METHOD = "LSODA"
-FIXED_STEP = ("rk4", "euler-si")
-METHODS = FIXED_STEP + ("LSODA", "RK45", "DOP853", "Radau", "BDF")
 
 
 class Model:
@@ -105,7 +103,7 @@ class Model:
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto") -> Result:
         """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up."""
-        from .integrate import integrate
+        from .integrate import FIXED, METHODS, integrate
 
         settings = self.settings
         t_end = float(t_end if t_end is not None else settings.t_end or DEFAULT_T_END)
@@ -116,7 +114,7 @@ class Model:
             raise ModelError(Problem(f"t_end must be positive, not {t_end}", "simulation"))
         output_dt = float(output_dt or settings.output_dt or t_end / 1000)
         dt = dt or settings.dt
-        if method.lower() in FIXED_STEP and dt is None:
+        if method.lower() in FIXED and dt is None:
             dt = output_dt / 10
         values = self.parameter_values(params)
         system = self.compiled(backend=backend)
