@@ -79,6 +79,17 @@ def chain(bgt, n_cells: int):
     return model
 
 
+def peak_rss_kb() -> int:
+    """This process's own peak resident set [KiB] (``VmHWM``; ``ru_maxrss`` includes the parent's)."""
+    try:
+        for line in open("/proc/self/status"):
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1])
+    except (OSError, ValueError, IndexError):
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
 def main(argv: list[str]) -> int:
     name = argv[0]
     t0 = time.perf_counter()
@@ -97,12 +108,15 @@ def main(argv: list[str]) -> int:
     else:
         from BondGraphTools import simulate
 
-        controls = ["0"] * len(model.control_vars)
+        controls = [0.0] * len(model.control_vars)
         t4 = time.perf_counter()
-        simulate(model, timespan=[0.0, 10.0], x0=[0.0] * len(model.state_vars), dt=0.01, control_vars=controls)
-        result["simulate_10s_s"] = time.perf_counter() - t4
+        try:
+            simulate(model, timespan=[0.0, 10.0], x0=[0.0] * len(model.state_vars), dt=0.01, control_vars=controls)
+            result["simulate_10s_s"] = time.perf_counter() - t4
+        except Exception as error:  # noqa: BLE001 - report whatever the other tool raises
+            result["simulate"] = f"failed: {type(error).__name__}: {error}"[:200]
     usage = resource.getrusage(resource.RUSAGE_SELF)
-    result.update({"rss_kb": usage.ru_maxrss, "cpu_s": usage.ru_utime + usage.ru_stime})
+    result.update({"rss_kb": peak_rss_kb(), "cpu_s": usage.ru_utime + usage.ru_stime})
     print(MARKER + json.dumps(result), flush=True)
     return 0
 

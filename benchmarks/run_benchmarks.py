@@ -180,15 +180,22 @@ def load_average() -> str:
 
 # -- 5. import time ---------------------------------------------------------------------------------
 
-IMPORT_CODE = """\
+PEAK_RSS = """\
+def peak_rss_kb():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1])
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+"""
+
+IMPORT_CODE = PEAK_RSS.replace("{", "{{").replace("}", "}}") + """\
 import json, resource, time
 t0 = time.perf_counter()
 import powerbond
 t1 = time.perf_counter()
 {extra}
 t2 = time.perf_counter()
-print("BENCH-RESULT " + json.dumps({{"import_s": t1 - t0, "extra_s": t2 - t1,
-      "rss_kb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}}))
+print("BENCH-RESULT " + json.dumps({{"import_s": t1 - t0, "extra_s": t2 - t1, "rss_kb": peak_rss_kb()}}))
 """
 
 
@@ -222,7 +229,7 @@ def measure_imports(config: Config) -> list[dict]:
 
 # -- 1. derive + compile, cached reload ---------------------------------------------------------------
 
-RELOAD_CODE = """\
+RELOAD_CODE = PEAK_RSS.replace("{", "{{").replace("}", "}}") + """\
 import json, resource, sys, time
 sys.path.insert(0, {bench!r})
 t0 = time.perf_counter()
@@ -236,7 +243,7 @@ system = model.compiled()
 t3 = time.perf_counter()
 print("BENCH-RESULT " + json.dumps({{"total_s": t3 - t0, "import_s": t1 - t0, "build_s": t2 - t1,
       "compiled_s": t3 - t2, "backend": system.backend, "sympy_loaded": "sympy" in sys.modules,
-      "rss_kb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}}))
+      "rss_kb": peak_rss_kb()}}))
 """
 
 
@@ -388,18 +395,27 @@ def bgt_simulation_support(python: Path, deadline: float) -> str:
         failed, reason = True, "pip install scikits.odes timed out"
     if not failed and subprocess.run(probe, capture_output=True, timeout=120).returncode == 0:
         return ""
-    reason = f"scikits.odes (needs the SUNDIALS libraries) will not install: {reason or 'installed but not importable'}"
+    reason = f"scikits.odes (SUNDIALS solvers) will not install: {reason or 'installed but not importable'}"
     marker.write_text(reason + "\n")
     return reason
 
 
 def _pip_reason(text: str) -> str:
+    """The telling line of a failed ``pip install``: a build's ``ERROR:`` line (with the project
+    being built), else the last line that mentions an error."""
     lines = [line.strip() for line in text.splitlines() if line.strip()]
-    for key in ("sundials", "Sundials", "SUNDIALS", "error:", "ERROR:"):
-        for line in lines:
-            if key in line:
-                return line[:200]
-    return (lines[-1] if lines else "unknown error")[:200]
+    project = ""
+    for line in lines:
+        if line.startswith("Project name:"):
+            project = line.split(":", 1)[1].strip()
+        if "ERROR:" in line and "ERROR: Failed" not in line:
+            detail = line.split("ERROR:", 1)[1].strip()
+            if detail.startswith("Unknown compiler(s): [['gfortran']"):
+                detail = "no Fortran compiler (gfortran, flang, …)"
+            return (f"building {project} failed: " if project else "") + detail[:160]
+    generic = ("subprocess-exited-with-error", "metadata-generation-failed", "status 'error'")
+    telling = [line for line in lines if "error" in line.lower() and not any(g in line for g in generic)]
+    return ((telling or lines or ["unknown error"])[-1])[:200]
 
 
 def measure_bgt(config: Config, work: Path) -> list[dict]:
@@ -484,7 +500,7 @@ def summary_rows(report: Report) -> list[list[str]]:
     b, r = comp.get("build", {}), comp.get("reload", {})
     total = b["derive_s"] + b["compile_s"] if "derive_s" in b else None
     out.append([f"derive + compile, {states} states ({big})", s(total), f"< {TARGET_COMPILE_S:.0f} s",
-                verdict(total, TARGET_COMPILE_S), f"{mb(b.get('rss_kb'))} (gcc {mb(b.get('children_rss_kb'))})"])
+                verdict(total, TARGET_COMPILE_S), f"{mb(b.get('rss_kb'))} (gcc {mb(b.get('gcc_rss_kb'))})"])
     out.append([f"cached reload, {states} states (fresh process: import + build + `compiled()`)", s(r.get("total_s")),
                 f"< {TARGET_RELOAD_S} s", verdict(r.get("total_s"), TARGET_RELOAD_S), mb(r.get("rss_kb"))])
     for row in report.simulations:
@@ -502,6 +518,9 @@ def summary_rows(report: Report) -> list[list[str]]:
                         mb(row["bgt"].get("rss_kb"))])
         else:
             out.append([f"BondGraphTools, {row['label']}", row.get("skipped", "?"), "–", "–", "–"])
+    sims = [row["bgt"]["simulate"] for row in report.bgt if isinstance(row.get("bgt", {}).get("simulate"), str)]
+    if sims:
+        out.append(["BondGraphTools simulate", sims[0], "–", "–", "–"])
     return out
 
 
@@ -510,14 +529,14 @@ def compile_rows(report: Report) -> list[list[str]]:
     for row in report.compiles:
         b, r = row.get("build", {}), row.get("reload", {})
         if "derive_s" not in b:
-            rows.append([row["label"], "–", "–", "–", "–", "–", "–", "–", row.get("error", b.get("error", "?")), "–", "–", "–"])
+            rows.append([row["label"], "–", "–", "–", "–", "–", "–", "–", "–", row.get("error", b.get("error", "?")), "–", "–", "–"])
             continue
         total = b["derive_s"] + b["compile_s"]
         reload = (f"{s(r['total_s'])} ({s(r['import_s'])} + {s(r['build_s'])} + {s(r['compiled_s'])})"
                   if "total_s" in r else r.get("error", "?"))
         rows.append([row["label"], str(b["n_states"]), f"{b['c_lines']:,}", s(b["build_s"]), s(b["derive_s"]),
-                     s(b["compile_s"]), s(b["children_cpu_s"]), f"**{s(total)}**",
-                     reload, s(r.get("wall_s")), f"{mb(b['rss_kb'])} / {mb(b['children_rss_kb'])}", mb(r.get("rss_kb"))])
+                     s(b["compile_s"]), s(b["compile_python_cpu_s"]), s(b["children_cpu_s"]), f"**{s(total)}**",
+                     reload, s(r.get("wall_s")), f"{mb(b['rss_kb'])} / {mb(b.get('gcc_rss_kb'))}", mb(r.get("rss_kb"))])
     return rows
 
 
@@ -558,13 +577,15 @@ def render(report: Report) -> str:
     parts += ["## 1. Derive + compile, cached reload", "",
               "A chain of N mass–spring–damper cells (2 N states, `benchmarks/models.py`) and the half car, each "
               "against a fresh, empty cache directory. *derive*: `model.equations` (sympy); *compile*: "
-              "`model.compiled()` (C source generation + gcc + loading the library); *gcc CPU*: the CPU time of "
-              "the compiler processes within *compile*. *reload*: a fresh `python -c` that imports powerbond, "
+              "`model.compiled()` (C source generation + gcc + loading the library), of which *Python CPU* (the "
+              "CPU time of the Python process: source generation, loading) and *gcc CPU* (the CPU time of the "
+              "compiler processes); on a loaded machine *compile* (wall) exceeds their sum. *build*: constructing "
+              "the graph and `Model(graph)` (which checks it), including the first import of powerbond's modules. *reload*: a fresh `python -c` that imports powerbond, "
               "builds the same model and calls `model.compiled()` on the warm cache, timed inside that process "
               "(import + build + `compiled()`, best of "
               f"{cfg.reload_repeats}); *reload wall*: the whole subprocess including interpreter start. Times in s.",
               "",
-              md_table(["model", "states", "C lines", "build", "derive", "compile", "gcc CPU", "derive + compile",
+              md_table(["model", "states", "C lines", "build", "derive", "compile", "Python CPU", "gcc CPU", "derive + compile",
                         "reload (import + build + compiled)", "reload wall", "peak RSS python / gcc [MB]",
                         "peak RSS reload [MB]"], compile_rows(report)), ""]
     parts += [f"## 2. Simulation: RK4, {cfg.t_end:g} s at dt = {cfg.dt:g} s ({steps:,} steps), output every "
@@ -620,8 +641,9 @@ def render_document(report: Report, tables: str) -> str:
         f"- powerbond {v['powerbond']}, numpy {v['numpy']}, scipy {v['scipy']}, sympy {v['sympy']}, cffi {v['cffi']}",
         f"- Load average (1, 5, 15 min) at the start: {m['load_start']}, at the end: {m.get('load_end', '?')} "
         "(a shared machine: wall times are noisy; gcc CPU times are less so)", "",
-        "Each measurement ran in its own fresh interpreter; *peak RSS* is that process's `ru_maxrss` (for "
-        "compilation also the largest gcc process's). Targets: 500 states derive + compile < 5 s, cached "
+        "Each measurement ran in its own fresh interpreter; *peak RSS* is that process's own peak resident set "
+        "(`VmHWM`; `ru_maxrss` would include the parent's size, inherited over fork + exec), for compilation also "
+        "gcc's (its largest process, from `/usr/bin/time -f %M`). Targets: 500 states derive + compile < 5 s, cached "
         "reload < 0.2 s, simulation within 1.5× of hand-written C, `import powerbond` < 0.5 s.", "",
         tables,
     ])

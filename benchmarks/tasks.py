@@ -1,9 +1,9 @@
 """One benchmark measurement per process: ``python benchmarks/tasks.py TASK 'JSON ARGUMENTS'``.
 
-Each task runs in a fresh interpreter so that its peak resident set (``ru_maxrss``) is its own,
-and prints one line ``BENCH-RESULT {json}`` (the task's numbers plus ``rss_kb``, the peak resident
-set of this process, and ``children_rss_kb`` / ``children_cpu_s`` of the processes it waited for,
-i.e. gcc). ``run_benchmarks.py`` starts these and parses that line.
+Each task runs in a fresh interpreter so that its peak resident set is its own, and prints one
+line ``BENCH-RESULT {json}`` (the task's numbers plus ``rss_kb``, the peak resident set of this
+process (``VmHWM``), and ``children_cpu_s`` of the processes it waited for, i.e. gcc).
+``run_benchmarks.py`` starts these and parses that line.
 
 Tasks:
 
@@ -37,7 +37,12 @@ MARKER = "BENCH-RESULT "
 
 
 def derive_compile(spec: dict) -> dict:
-    """Build, derive (``model.equations``) and compile (``model.compiled()``) one model, timed."""
+    """Build, derive (``model.equations``) and compile (``model.compiled()``) one model, timed.
+
+    Where GNU time exists, the compiler runs under ``/usr/bin/time -f %M`` (through ``CC``) so that
+    its own peak resident set is known (``gcc_rss_kb``, the largest of gcc and its cc1/as/ld).
+    """
+    gcc_rss_file = _wrap_compiler()
     t0 = time.perf_counter()
     model = models.load_model(spec)
     t1 = time.perf_counter()
@@ -60,7 +65,46 @@ def derive_compile(spec: dict) -> dict:
         "c_lines": sum(len(f.read_text().splitlines()) for f in c_files),
         "c_bytes": sum(f.stat().st_size for f in c_files),
         "sympy_loaded": "sympy" in sys.modules,
+        "gcc_rss_kb": _read_gcc_rss(gcc_rss_file),
     }
+
+
+def _wrap_compiler() -> Path | None:
+    """Set ``CC`` to ``/usr/bin/time -o FILE -f %M <compiler>``; returns FILE (``None`` without GNU time)."""
+    import shlex
+    import tempfile
+
+    from powerbond.codegen.compile import find_compiler
+
+    cc = find_compiler()
+    if cc is None or not Path("/usr/bin/time").exists():
+        return None
+    fd, name = tempfile.mkstemp(prefix="gcc-rss-", suffix=".txt")
+    os.close(fd)
+    os.environ["CC"] = shlex.join(["/usr/bin/time", "-a", "-o", name, "-f", "%M", *cc])
+    return Path(name)
+
+
+def _read_gcc_rss(path: Path | None) -> int | None:
+    if path is None:
+        return None
+    try:
+        values = [int(line) for line in path.read_text().split() if line.isdigit()]
+        return max(values) if values else None
+    finally:
+        path.unlink(missing_ok=True)
+
+
+def peak_rss_kb() -> int:
+    """This process's own peak resident set [KiB]: ``VmHWM`` (``ru_maxrss`` is inherited over fork + exec
+    on Linux, so a child of a large parent would report at least the parent's size)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1])
+    except (OSError, ValueError, IndexError):
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 
 def repeat(run, repeats: int, min_time_s: float, max_runs: int = 50) -> tuple[list[float], object]:
@@ -187,7 +231,7 @@ def _cpu_self() -> float:
 def _usage() -> dict:
     own = resource.getrusage(resource.RUSAGE_SELF)
     kids = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return {"rss_kb": own.ru_maxrss, "cpu_s": own.ru_utime + own.ru_stime,
+    return {"rss_kb": peak_rss_kb(), "cpu_s": own.ru_utime + own.ru_stime,
             "children_rss_kb": kids.ru_maxrss, "children_cpu_s": kids.ru_utime + kids.ru_stime}
 
 

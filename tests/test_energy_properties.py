@@ -16,8 +16,14 @@ of its bond gets its value negated where the imposed variable is the one the jun
 is the same source too. If powerbond ever applies laws to the power-in variables instead, set
 ``LAWS_ON_BOND_VARIABLES = False``.
 
-Known powerbond bug avoided by the random properties (reproduced by a strict xfail below): a
-dependent storage element whose rate involves the unknown of an implicit (numeric) block.
+powerbond bugs found (each reproduced by a minimal test at the end of this module):
+
+1. a dependent storage element whose rate uses the unknown of an implicit block (C code that does
+   not compile) — present at commit 055a16b, fixed by the equations rework in the working tree at
+   the time of writing; kept as a plain regression test, and not avoided by the strategy;
+2. an R given as ``effort: c*f*abs(f)`` that receives its effort fails Newton at t = 0 (strict
+   xfail); the properties replace such a law by ``c*f + c*f**3`` (``prepared``) and record it;
+3. tail-oriented passive elements are active, contrary to docs/conventions.md §1 (strict xfail).
 """
 
 from __future__ import annotations
@@ -304,12 +310,17 @@ def graph_specs(draw, *, passive=("I", "C", "R"), nonlinear=True, sources=False,
         for _ in range(draw(st.sampled_from([1, 1, 2]))):
             hang(draw(st.sampled_from(["Se", "Sf"])), draw(st.sampled_from(names)))
     spec = Spec(tuple(zip(names, kinds)), tuple(links), tuple(ports), len(extra))
+    # a cubic C in derivative causality has no unique inverse (an error by design): make those linear
     try:
-        causality = assign_causality(build(spec))
+        dependent = set(assign_causality(build(spec)).dependent)   # cheap: no sympy
     except ModelError:
-        assume(False)   # a causal conflict (two sources on one variable, a degenerate junction loop)
-    # a cubic C in derivative causality has no unique inverse (an error by design): make it linear
-    dependent = set(causality.dependent)
+        # plain SCAP is stuck; the full derivation may still move a storage element to derivative
+        # causality (a C loop or I cutset closed through junctions): ask it, with every C linear
+        spec = spec.with_ports(replace(p, law="stiffness", b=0.0) if p.law == "cubic" else p for p in spec.ports)
+        try:
+            dependent = set(Model(build(spec)).equations.dependent)
+        except ModelError:
+            assume(False)   # a causal conflict (two sources on one variable) or a degenerate junction structure
     return spec.with_ports(replace(p, law="stiffness", b=0.0) if p.name in dependent and p.law == "cubic" else p
                            for p in spec.ports)
 

@@ -15,6 +15,8 @@ import math
 import sympy
 from sympy.printing.c import C99CodePrinter
 
+from powerbond.codegen.printing import MappedNames
+
 #: Largest |integer exponent| expanded into multiplications (x**9 and beyond use pow()).
 MAX_MUL_POWER = 8
 
@@ -32,58 +34,14 @@ def float_literal(value: float) -> str:
     return f"({text})" if value < 0 else text
 
 
-class UnknownSymbolError(KeyError):
-    """An expression uses a symbol that has no C name (not time, a state, a parameter or a target)."""
-
-
-class CPrinter(C99CodePrinter):
+class CPrinter(MappedNames, C99CodePrinter):
     """C99 printer with a fixed symbol → C-name mapping; see the module docstring."""
 
     def __init__(self, names: dict[sympy.Symbol, str]):
-        super().__init__({"math_macros": {}, "strict": True})
-        self._names = dict(names)
+        super().__init__(names, {"math_macros": {}, "strict": True})
 
-    # -- entry point ---------------------------------------------------------------------------
-    def expr(self, expr) -> str:
-        """The C text of one expression (an rvalue, no trailing semicolon)."""
-        return self._print(sympy.sympify(expr))
-
-    # -- atoms ---------------------------------------------------------------------------------
-    def _print_Symbol(self, expr):
-        try:
-            return self._names[expr]
-        except KeyError:
-            raise UnknownSymbolError(f"symbol {expr.name!r} is not time, a state, a parameter or an earlier target") from None
-
-    _print_Dummy = _print_Symbol
-
-    def _print_Integer(self, expr):
-        return float_literal(float(int(expr)))
-
-    def _print_Rational(self, expr):
-        return float_literal(int(expr.p) / int(expr.q))
-
-    def _print_Float(self, expr):
-        return float_literal(float(expr))
-
-    def _print_NumberSymbol(self, expr):
-        return float_literal(float(expr))
-
-    _print_Pi = _print_NumberSymbol
-    _print_Exp1 = _print_NumberSymbol
-    _print_EulerGamma = _print_NumberSymbol
-    _print_GoldenRatio = _print_NumberSymbol
-
-    def _print_Infinity(self, expr):
-        return "HUGE_VAL"
-
-    def _print_NegativeInfinity(self, expr):
-        return "(-HUGE_VAL)"
-
-    def _print_NaN(self, expr):
-        return "NAN"
-
-    _print_ComplexInfinity = _print_NaN
+    def literal(self, value: float) -> str:
+        return float_literal(value)
 
     def _print_BooleanTrue(self, expr):
         return "1"

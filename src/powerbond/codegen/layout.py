@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from powerbond.codegen.printing import as_sympy
 from powerbond.equations.program import Assign, ImplicitBlock, Program
 
 
@@ -50,7 +51,7 @@ class Layout:
 def _free(exprs) -> set[sympy.Symbol]:
     out: set[sympy.Symbol] = set()
     for e in exprs:
-        out |= sympy.sympify(e).free_symbols
+        out |= as_sympy(e).free_symbols
     return out
 
 

@@ -12,7 +12,8 @@ from __future__ import annotations
 import sympy
 from sympy.printing.pycode import PythonCodePrinter
 
-from powerbond.codegen.c_printer import MAX_MUL_POWER, UnknownSymbolError, power_text
+from powerbond.codegen.c_printer import MAX_MUL_POWER, power_text
+from powerbond.codegen.printing import MappedNames
 from powerbond.codegen.layout import BlockLayout, block_by_step, build_layout
 from powerbond.equations.program import Assign, Program
 
@@ -27,48 +28,14 @@ def py_float(value: float) -> str:
     return f"({text})" if value < 0 else text
 
 
-class PyPrinter(PythonCodePrinter):
+class PyPrinter(MappedNames, PythonCodePrinter):
     """Python expression printer with a fixed symbol mapping and C-like semantics (see module doc)."""
 
     def __init__(self, names: dict[sympy.Symbol, str]):
-        super().__init__({"fully_qualified_modules": True, "strict": True})
-        self._names = dict(names)
+        super().__init__(names, {"fully_qualified_modules": True, "strict": True})
 
-    def expr(self, expr) -> str:
-        return self._print(sympy.sympify(expr))
-
-    def _print_Symbol(self, expr):
-        try:
-            return self._names[expr]
-        except KeyError:
-            raise UnknownSymbolError(f"symbol {expr.name!r} is not time, a state, a parameter or an earlier target") from None
-
-    _print_Dummy = _print_Symbol
-
-    def _print_Integer(self, expr):
-        return py_float(float(int(expr)))
-
-    def _print_Rational(self, expr):
-        return py_float(int(expr.p) / int(expr.q))
-
-    def _print_Float(self, expr):
-        return py_float(float(expr))
-
-    def _print_NumberSymbol(self, expr):
-        return py_float(float(expr))
-
-    _print_Pi = _print_Exp1 = _print_EulerGamma = _print_GoldenRatio = _print_NumberSymbol
-
-    def _print_Infinity(self, expr):
-        return "inf"
-
-    def _print_NegativeInfinity(self, expr):
-        return "(-inf)"
-
-    def _print_NaN(self, expr):
-        return "nan"
-
-    _print_ComplexInfinity = _print_NaN
+    def literal(self, value: float) -> str:
+        return py_float(value)
 
     def _print_BooleanTrue(self, expr):
         return "True"
