@@ -397,7 +397,7 @@ def bgt_simulation_support(python: Path, deadline: float) -> str:
         failed, reason = True, "pip install scikits.odes timed out"
     if not failed and subprocess.run(probe, capture_output=True, timeout=120).returncode == 0:
         return ""
-    reason = f"scikits.odes (SUNDIALS solvers) will not install: {reason or 'installed but not importable'}"
+    reason = f"scikits.odes (its SUNDIALS solvers) will not install: {reason or 'installed but not importable'}"
     marker.write_text(reason + "\n")
     return reason
 
@@ -414,7 +414,7 @@ def _pip_reason(text: str) -> str:
             detail = line.split("ERROR:", 1)[1].strip()
             if detail.startswith("Unknown compiler(s): [['gfortran']"):
                 detail = "no Fortran compiler (gfortran, flang, …)"
-            return (f"building {project} failed: " if project else "") + detail[:160]
+            return (f"{project}: " if project else "") + detail[:160]
     generic = ("subprocess-exited-with-error", "metadata-generation-failed", "status 'error'")
     telling = [line for line in lines if "error" in line.lower() and not any(g in line for g in generic)]
     return ((telling or lines or ["unknown error"])[-1])[:200]
@@ -499,6 +499,9 @@ def summary_rows(report: Report) -> list[list[str]]:
     imp = find(report.imports, "import powerbond")
     out.append(["`import powerbond` (fresh process, in-process time)", s(imp.get("best_s")), f"< {TARGET_IMPORT_S} s",
                 verdict(imp.get("best_s"), TARGET_IMPORT_S), mb(imp.get("rss_kb"))])
+    imp = find(report.imports, "import powerbond; powerbond.Model")
+    out.append(["`import powerbond; powerbond.Model` (the lazy imports of first use)", s(imp.get("best_s")),
+                f"< {TARGET_IMPORT_S} s", verdict(imp.get("best_s"), TARGET_IMPORT_S), mb(imp.get("rss_kb"))])
     comp = find(report.compiles, big)
     b, r = comp.get("build", {}), comp.get("reload", {})
     total = b["derive_s"] + b["compile_s"] if "derive_s" in b else None
@@ -508,7 +511,8 @@ def summary_rows(report: Report) -> list[list[str]]:
                 f"< {TARGET_RELOAD_S} s", verdict(r.get("total_s"), TARGET_RELOAD_S), mb(r.get("rss_kb"))])
     for row in report.simulations:
         pb, hand = row.get("powerbond", {}), row.get("hand", {})
-        value = (f"{s(pb['best_s'])} s vs hand C {s(hand['best_s'])} s = **{row['ratio']:.2f}×**"
+        value = (f"{s(pb['best_s'])} s vs hand C {s(hand['best_s'])} s = **{row['ratio']:.2f}×** "
+                 f"(compiled loop alone {pb['loop_best_s'] / hand['best_s']:.2f}×)"
                  if "ratio" in row else row.get("error", "?"))
         out.append([f"RK4 {cfg.t_end:g} s at dt = {cfg.dt:g} s, {row['label']}: powerbond / hand C", value,
                     f"< {TARGET_RATIO}×", verdict(row.get("ratio"), TARGET_RATIO),

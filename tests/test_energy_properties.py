@@ -7,23 +7,18 @@ bond direction. The references never come from powerbond: the stored energy H is
 the reported states and the parameters drawn here, the energy integrals by Simpson's rule over the
 samples, passivity from the eigenvalues and from the Lyapunov form Q·A + Aᵀ·Q with Q the Hessian of H.
 
-Bond direction at a one-port (docs/conventions.md §1–§2): powerbond applies every law to the bond's
-own e and f, whatever the direction of the bond (``dq/dt = f``, ``e = R·f``), so an R or C drawn as
-the TAIL of its bond with a positive law is an active element (negative resistance/capacitance) —
-see ``test_tail_oriented_resistor_dissipates``. To draw the SAME passive element either way round
-this module negates a tail element's law (``LAWS_ON_BOND_VARIABLES``); a source drawn as the head
-of its bond gets its value negated where the imposed variable is the one the junction sums, so it
-is the same source too. If powerbond ever applies laws to the power-in variables instead, set
-``LAWS_ON_BOND_VARIABLES = False``.
+Bond direction at a one-port (docs/conventions.md §1–§2): a passive element's law acts on its port
+variables, the effort of its bond and the flow counted positive INTO the element, so an R, C or I
+is the same physical element whichever way its bond is drawn. Only the sign of a state can change:
+on a 1-junction the common flow is the bond's flow, so drawing an I or C the other way round
+negates its p or q (``state_sign``). A source imposes its bond's variable as the bond is drawn, so
+a source drawn as the head of its bond gets its value negated where the imposed variable is the
+one the junction sums, to stay the same source.
 
-powerbond bugs found (each reproduced by a minimal test at the end of this module):
-
-1. a dependent storage element whose rate uses the unknown of an implicit block (C code that does
-   not compile) — present at commit 055a16b, fixed by the equations rework in the working tree at
-   the time of writing; kept as a plain regression test, and not avoided by the strategy;
-2. an R given as ``effort: c*f*abs(f)`` that receives its effort fails Newton at t = 0 (strict
-   xfail); the properties replace such a law by ``c*f + c*f**3`` (``prepared``) and record it;
-3. tail-oriented passive elements are active, contrary to docs/conventions.md §1 (strict xfail).
+powerbond bugs this module found (each kept as a regression test at the end of this module, all
+fixed): a dependent storage element whose rate used the unknown of an implicit block (C code that
+did not compile); an R given as ``effort: c*f*abs(f)`` that receives its effort failed Newton at
+t = 0 (slope 0); tail-oriented passive elements were active.
 """
 
 from __future__ import annotations
@@ -42,8 +37,6 @@ from scipy.integrate import cumulative_simpson
 from powerbond import GY, TF, BondGraph, C, I, Model, ModelError, One, R, Se, Sf, Zero
 from powerbond.causality import assign_causality
 
-#: powerbond's laws act on the bond variables as the bond defines them (see the module docstring).
-LAWS_ON_BOND_VARIABLES = True
 
 
 def profile(max_examples: int):
@@ -126,10 +119,8 @@ class Spec:
 
 def law_sign(spec: Spec, port: Port, tail: bool) -> float:
     """The factor on a law that makes ``port`` the same physical element with this bond direction."""
-    if not LAWS_ON_BOND_VARIABLES:
-        return 1.0
     if port.kind in ("I", "C", "R"):
-        return -1.0 if tail else 1.0
+        return 1.0
     summed = "1" if port.kind == "Se" else "0"   # Se imposes e, summed at a 1; Sf imposes f, summed at a 0
     return -1.0 if (not tail and spec.kind_of(port.junction) == summed) else 1.0
 
@@ -137,13 +128,12 @@ def law_sign(spec: Spec, port: Port, tail: bool) -> float:
 def state_sign(spec: Spec, port: Port, tail: bool) -> float:
     """The sign of the state as powerbond reports it relative to the element drawn as the head of its bond.
 
-    Drawing an element the other way round negates the bond variable its junction sums (f at a 0,
-    e at a 1): so a C's q changes sign at a 0-junction and an I's p at a 1-junction (dq/dt = f,
-    dp/dt = e); everything else keeps its sign. Energies are even in the state, so unaffected.
+    The port flow counts positive into the element; on a 1-junction the bond flow is the common flow,
+    so an I or C drawn as the tail has its p or q negated. On a 0-junction nothing changes.
     """
-    if not (LAWS_ON_BOND_VARIABLES and tail):
+    if not tail:
         return 1.0
-    return -1.0 if (port.kind, spec.kind_of(port.junction)) in (("C", "0"), ("I", "1")) else 1.0
+    return -1.0 if port.kind in ("I", "C") and spec.kind_of(port.junction) == "1" else 1.0
 
 
 def build(spec: Spec, flip: frozenset[str] = frozenset()) -> BondGraph:
@@ -631,10 +621,6 @@ def test_dependent_storage_next_to_an_implicit_block_regression():
     assert np.allclose(energy[0] - energy, dissipated, atol=1e-8)
 
 
-@pytest.mark.xfail(strict=True, reason="powerbond bug 2: an R given as effort: c*f*abs(f) that receives its effort "
-                                       "(the very case docs/conventions.md §4 names) fails at t = 0: the Newton "
-                                       "iteration starts at f = 0 where the law's slope is 0 ('Newton iteration did "
-                                       "not converge in implicit block r'); linearize() fails the same way")
 def test_quadratic_resistor_receiving_effort():
     graph = BondGraph("bug2")
     graph.parameter("c", 2.0)
@@ -648,9 +634,6 @@ def test_quadratic_resistor_receiving_effort():
     assert np.allclose(result["cap.q"], exact, atol=1e-7)
 
 
-@pytest.mark.xfail(strict=True, reason="powerbond bug (docs/conventions.md §1 says 'a resistor [shows] positive "
-                                       "[power], a storage element the rate of its stored energy'): laws act on the "
-                                       "bond's own e, f, so an R drawn as the tail of its bond is a negative resistance")
 def test_tail_oriented_resistor_dissipates():
     graph = BondGraph("tail_r")
     for element in (One("j"), C("cap", compliance=1.0, q0=1.0), R("r", resistance=1.0)):

@@ -114,7 +114,61 @@ def _lu_solve(LU, piv, b):
 
 
 def _newton(f, ctx, u):
-    """Damped Newton on r(u) = 0 from the warm start ``u``; returns ``(u, converged)`` (as runtime.c)."""
+    """Newton, then for one unknown the bracket fallback; returns ``(u, converged)`` (as runtime.c)."""
+    solved, ok = _newton_damped(f, ctx, u)
+    if ok or len(u) != 1:
+        return solved, ok
+    return _scalar_bracket(f, ctx, float(u[0]))
+
+
+def _scalar_bracket(f, ctx, a):
+    """Widen a bracket around ``a`` until r changes sign, then regula falsi (Illinois), as runtime.c."""
+    def r(v):
+        value = _eval(f, ctx, [v], False)[0][0]
+        return value if math.isfinite(value) else NAN
+
+    fa = r(a)
+    if not math.isfinite(fa):
+        return [a], False
+    if fa == 0.0:
+        return [a], True
+    step = 1e-6 * max(abs(a), 1.0)
+    b = fb = None
+    while math.isfinite(step) and b is None:
+        for side in (-1.0, 1.0):
+            candidate = a + side * step
+            value = r(candidate)
+            if math.isfinite(value) and (value > 0.0) != (fa > 0.0):
+                b, fb = candidate, value
+                break
+        step *= 2.0
+    if b is None:
+        return [a], False
+    last = 0
+    for _ in range(400):
+        c = (a * fb - b * fa) / (fb - fa)
+        if not (min(a, b) < c < max(a, b)):
+            c = 0.5 * (a + b)
+        fc = r(c)
+        if not math.isfinite(fc):
+            return [c], False
+        if fc == 0.0 or abs(b - a) <= 4e-16 * abs(c) + 1e-300:
+            return [c], True
+        if (fc > 0.0) == (fb > 0.0):
+            b, fb = c, fc
+            if last == 1:
+                fa *= 0.5
+            last = 1
+        else:
+            a, fa = c, fc
+            if last == -1:
+                fb *= 0.5
+            last = -1
+    return [0.5 * (a + b)], True
+
+
+def _newton_damped(f, ctx, u):
+    """Damped Newton on r(u) = 0 from the warm start ``u``; returns ``(u, converged)``."""
     u = list(u)
     n = len(u)
     r, J = _eval(f, ctx, u, True)

@@ -87,7 +87,7 @@ static double pb_norm2(int n, const double *v) {
 
 /* Damped Newton on r(u) = 0, u warm-started by the caller and overwritten with the solution.
  * Converged when every |du_i| <= RTOL |u_i| + ATOL (or r == 0). Returns 0 or 1 (failure). */
-static int pb_newton(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
+static int pb_newton_damped(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
     double r[PB_BLOCK_MAX], rt[PB_BLOCK_MAX], du[PB_BLOCK_MAX], ut[PB_BLOCK_MAX], J[PB_BLOCK_MAX * PB_BLOCK_MAX];
     int piv[PB_BLOCK_MAX];
     f(ctx, u, r, J);
@@ -122,6 +122,47 @@ static int pb_newton(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
         norm = pb_norm2(n, r);
     }
     return 1;
+}
+
+/* One unknown where Newton failed (a law with zero slope at the guess, like c f |f| at f = 0):
+ * widen a bracket around the guess until r changes sign, then regula falsi (Illinois). */
+static int pb_scalar_bracket(double *u, pb_resfun f, const pb_ctx *ctx) {
+    double a = *u, fa, b = *u, fb = 0.0;
+    f(ctx, &a, &fa, NULL);
+    if (!isfinite(fa)) return 1;
+    if (fa == 0.0) return 0;
+    double step = 1e-6 * (fabs(a) > 1.0 ? fabs(a) : 1.0);
+    int found = 0;
+    for (int k = 0; k < 1100 && !found; ++k, step *= 2.0) {
+        for (int side = -1; side <= 1 && !found; side += 2) {
+            b = a + side * step;
+            f(ctx, &b, &fb, NULL);
+            if (isfinite(fb) && (fb > 0.0) != (fa > 0.0)) found = 1;
+        }
+        if (!isfinite(step)) break;
+    }
+    if (!found) return 1;
+    int last = 0;
+    for (int it = 0; it < 400; ++it) {
+        double c = (a * fb - b * fa) / (fb - fa), fc;
+        if (!(c > fmin(a, b) && c < fmax(a, b))) c = 0.5 * (a + b);
+        f(ctx, &c, &fc, NULL);
+        if (!isfinite(fc)) return 1;
+        if (fc == 0.0 || fabs(b - a) <= 4e-16 * fabs(c) + 1e-300) { *u = c; return 0; }
+        if ((fc > 0.0) == (fb > 0.0)) { b = c; fb = fc; if (last == 1) fa *= 0.5; last = 1; }
+        else { a = c; fa = fc; if (last == -1) fb *= 0.5; last = -1; }
+    }
+    *u = 0.5 * (a + b);
+    return 0;
+}
+
+/* Newton first; a one-unknown block that Newton cannot solve falls back to the bracket. */
+static int pb_newton(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
+    double guess = n == 1 ? u[0] : 0.0;
+    if (pb_newton_damped(n, u, f, ctx) == 0) return 0;
+    if (n != 1) return 1;
+    u[0] = guess;
+    return pb_scalar_bracket(u, f, ctx);
 }
 
 /* ---- finite-difference jacobian (used when the program has no exact one) --------------------- */

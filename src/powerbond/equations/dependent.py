@@ -46,11 +46,11 @@ def dependent_nodes(form: CausalForm, steps: list[Step]) -> list[Node]:
         return []
     resolved = resolve(steps)
     opaque = {u for step in steps if isinstance(step, ImplicitBlock) for u in step.unknowns}
-    rates = {s.symbol: s.input for s in form.storage.values() if s.integral}
+    rates = {s.symbol: s.received for s in form.storage.values() if s.integral}
     outputs = {s.output for s in dependent}
     nodes = []
     for storage in dependent:
-        psi = storage.input.xreplace(resolved)
+        psi = storage.received.xreplace(resolved)
         if psi.free_symbols & (outputs | opaque):
             element = form.graph.elements[storage.name]
             raise UnsupportedDependent(Problem(
@@ -62,6 +62,7 @@ def dependent_nodes(form: CausalForm, steps: list[Step]) -> list[Node]:
             slope = sympy.diff(psi, state)
             if slope != 0:
                 rate += slope * state_rate
-        gain = sympy.diff(storage.stored_from_output, storage.input).xreplace({storage.input: psi})
-        nodes.append(Node(storage.output, storage.output - gain * rate, storage.name, implicit=True))
+        gain = sympy.diff(storage.stored_from_port, storage.port).xreplace({storage.port: psi})
+        residual = storage.output_sign * storage.output - gain * rate
+        nodes.append(Node(storage.output, residual, storage.name, implicit=True))
     return nodes

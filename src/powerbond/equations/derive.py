@@ -39,13 +39,23 @@ class Node:
 
 @dataclass(frozen=True)
 class Storage:
+    """A storage element's place in the equations (port variables count positive into it).
+
+    ``received`` is what it receives, as a port variable: the rate of its state in integral
+    causality (e for I, f for C), the law's variable in derivative causality (f for I, e for C).
+    ``output`` is the bond symbol it gives back; its port value is ``output_sign · output``.
+    A dependent element's stored quantity is ``stored_from_port`` with ``port`` = the received value.
+    """
+
     name: str
     kind: Kind
-    symbol: sympy.Symbol      # p or q
+    symbol: sympy.Symbol
     integral: bool
-    input: sympy.Symbol       # what the element receives (e for I in integral causality, …)
-    output: sympy.Symbol      # what it gives back
-    stored_from_output: sympy.Expr | None  # p (or q) as a function of the received variable, dependent only
+    received: sympy.Expr
+    output: sympy.Symbol
+    output_sign: int
+    stored_from_port: sympy.Expr | None = None
+    port: sympy.Symbol | None = None
 
 
 class CausalForm:
@@ -142,34 +152,47 @@ class CausalForm:
             self._junction(name, kind)
 
     def _resistor(self, name, element, e, f, sets_effort: bool) -> None:
-        given = "resistance" if "resistance" in element.laws else ("effort" if "effort" in element.laws else "flow")
-        if given == "resistance":
+        """e = Φ(f) or f = Ψ(e) on the port variables (e, s·f), s = +1 when the bond points into it."""
+        s = self.graph.one_port_bond(name).sign_at(name)
+        if "resistance" in element.laws:
             resistance = self.law(name, "resistance")
-            self._assign(e, resistance * f, name) if sets_effort else self._assign(f, e / resistance, name)
+            self._assign(e, resistance * s * f, name) if sets_effort else self._assign(f, s * e / resistance, name)
             return
-        law = self.law(name, given, {"e": e, "f": f})
-        out, other = (e, f) if given == "effort" else (f, e)
-        if sets_effort == (given == "effort"):
-            self._assign(out, law, name)
+        port_flow = sympy.Dummy(f"{name}_f", real=True)
+        if "effort" in element.laws:
+            law = self.law(name, "effort", {"e": e, "f": port_flow})
+            if sets_effort:
+                self._assign(e, law.xreplace({port_flow: s * f}), name)
+                return
+            solution = invert(law, port_flow, e)
+            if solution is not None and port_flow not in solution.free_symbols:
+                self.inverted[name] = "symbolic"
+                self._assign(f, s * solution, name)
+            else:
+                self.inverted[name] = "numeric"
+                self.nodes.append(Node(f, law.xreplace({port_flow: s * f}) - e, name, implicit=True))
             return
-        # needed the other way round: other = law^-1(out)
-        solution = invert(law, other, out)
-        if solution is not None and other not in solution.free_symbols:
+        law = self.law(name, "flow", {"e": e, "f": port_flow})
+        if not sets_effort:
+            self._assign(f, s * law, name)
+            return
+        solution = invert(law, e, s * f)
+        if solution is not None and e not in solution.free_symbols:
             self.inverted[name] = "symbolic"
-            self._assign(other, solution, name)
+            self._assign(e, solution, name)
         else:
             self.inverted[name] = "numeric"
-            self.nodes.append(Node(other, law - out, name, implicit=True))
+            self.nodes.append(Node(e, law - s * f, name, implicit=True))
 
     def _storage(self, name, element, e, f, sets_effort: bool) -> None:
+        """I: f = p/m or Φ(p), dp/dt = e; C: e = k·q, q/c or Φ(q), dq/dt = f (port variables)."""
+        s = self.graph.one_port_bond(name).sign_at(name)
         stored = self.stored[name]
         is_inertia = element.kind is Kind.I
         integral = (not sets_effort) if is_inertia else sets_effort
-        received, given = (e, f) if is_inertia == integral else (f, e)
-        # the law: output variable of integral causality as a function of the stored quantity
         if is_inertia:
             law = stored / self.law(name, "inertia") if "inertia" in element.laws else self.law(name, "flow", {"p": stored})
-            integral_out = f
+            law_out, law_sign, other, other_sign = f, s, e, 1
         else:
             if "stiffness" in element.laws:
                 law = self.law(name, "stiffness") * stored
@@ -177,19 +200,21 @@ class CausalForm:
                 law = stored / self.law(name, "compliance")
             else:
                 law = self.law(name, "effort", {"q": stored})
-            integral_out = e
+            law_out, law_sign, other, other_sign = e, 1, f, s
         if integral:
-            self._assign(integral_out, law, name)
-            self.storage[name] = Storage(name, element.kind, stored, True, received, given, None)
+            self._assign(law_out, law_sign * law, name)
+            self.storage[name] = Storage(name, element.kind, stored, True, other_sign * other, law_out, law_sign)
             return
-        # derivative causality: the element receives its integral-causality output variable
-        stored_value = invert(law, stored, integral_out)
+        # derivative causality: the element receives its law's variable and gives back the rate
+        port = sympy.Dummy(f"{name}_port", real=True)
+        stored_value = invert(law, stored, port)
         if stored_value is None:
             raise ModelError(Problem(
                 "this storage element is in derivative causality but its law has no unique inverse; "
                 "give it a linear law or change the graph", f"element '{name}'", element.line))
-        self._assign(stored, stored_value, name)
-        self.storage[name] = Storage(name, element.kind, stored, False, integral_out, given, stored_value)
+        received = law_sign * law_out
+        self._assign(stored, stored_value.xreplace({port: received}), name)
+        self.storage[name] = Storage(name, element.kind, stored, False, received, other, other_sign, stored_value, port)
 
     def _two_port(self, name: str, kind: Kind) -> None:
         first, second = self.graph.two_port_bonds(name)

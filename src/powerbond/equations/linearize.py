@@ -97,6 +97,23 @@ def linearize(equations: Equations, parameters: dict[str, float], state: np.ndar
                        output_names, point)
 
 
+def _scalar_root(function, label: str) -> float:
+    """A root of a scalar function: widen a bracket around 0 until the sign changes, then Brent."""
+    from scipy.optimize import brentq
+
+    start = function(0.0)
+    if start == 0.0:
+        return 0.0
+    step = 1e-6
+    while step < 1e300:
+        for candidate in (step, -step):
+            value = function(candidate)
+            if np.isfinite(value) and (value > 0) != (start > 0):
+                return brentq(function, 0.0, candidate, xtol=1e-300, rtol=1e-15)
+        step *= 2.0
+    raise SimulationError(f"cannot solve the implicit equations of {label} at the operating point")
+
+
 def _block(block: ImplicitBlock, values: dict, grads: dict, gradient) -> None:
     """Solve the block at the point, then differentiate it implicitly."""
     resolved: dict = {}
@@ -110,12 +127,20 @@ def _block(block: ImplicitBlock, values: dict, grads: dict, gradient) -> None:
         return [_number(r, point) for r in residuals]
 
     solution = root(equations_at, np.zeros(len(unknowns)), method="hybr")
-    if not solution.success:
+    if solution.success:
+        point = solution.x
+    elif len(unknowns) == 1:
+        point = [_scalar_root(lambda v: equations_at([v])[0], block.label)]
+    else:
         raise SimulationError(f"cannot solve the implicit equations of {block.label} at the operating point")
-    guess = {u: sympy.Float(float(g)) for u, g in zip(unknowns, solution.x)}
+    guess = {u: sympy.Float(float(g)) for u, g in zip(unknowns, point)}
     r_u = np.array([[_number(d, {**values, **guess}) for d in row] for row in block.jacobian])
     r_w = np.array([gradient(r, guess) for r in residuals])
-    du = -np.linalg.solve(r_u, r_w)
+    try:
+        du = -np.linalg.solve(r_u, r_w)
+    except np.linalg.LinAlgError:
+        raise SimulationError(f"no linearization at this operating point: the implicit equations of {block.label} "
+                              "have a singular Jacobian there (a law with zero slope, such as c*f*abs(f) at f = 0)") from None
     for k, u in enumerate(unknowns):
         values[u] = guess[u]
         grads[u] = du[k]

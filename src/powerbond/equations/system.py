@@ -82,7 +82,7 @@ def derive_equations(graph: BondGraph) -> Equations:
 
     storage = list(form.storage.values())
     states = [s for s in storage if s.integral]
-    derivatives = [s.input for s in states]
+    derivatives = [s.received for s in states]
     outputs = _outputs(graph, form)
     jacobian = forward_jacobian(steps, derivatives, [s.symbol for s in states])
     every = [step.expr for step in steps if isinstance(step, Assign)]
