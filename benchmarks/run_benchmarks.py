@@ -586,7 +586,7 @@ def render(report: Report) -> str:
              md_table(["measurement", "result", "target", "met", "peak RSS [MB]"], summary_rows(report)), ""]
     parts += ["## 1. Derive + compile, cached reload", "",
               "A chain of N mass–spring–damper cells (2 N states, `benchmarks/models.py`) and the half car, each "
-              "against a fresh, empty cache directory. *derive*: `model.equations` (sympy); *compile*: "
+              "against a fresh, empty cache directory. *derive*: `model.equations()` (sympy); *compile*: "
               "`model.compiled()` (C source generation + gcc + loading the library), of which *Python CPU* (the "
               "CPU time of the Python process: source generation, loading) and *gcc CPU* (the CPU time of the "
               "compiler processes); on a loaded machine *compile* (wall) exceeds their sum. *build*: constructing "

@@ -37,7 +37,7 @@ MARKER = "BENCH-RESULT "
 
 
 def derive_compile(spec: dict) -> dict:
-    """Build, derive (``model.equations``) and compile (``model.compiled()``) one model, timed.
+    """Build, derive (``model.equations()``) and compile (``model.compiled()``) one model, timed.
 
     Where GNU time exists, the compiler runs under ``/usr/bin/time -f %M`` (through ``CC``) so that
     its own peak resident set is known (``gcc_rss_kb``, the largest of gcc and its cc1/as/ld).
@@ -46,7 +46,7 @@ def derive_compile(spec: dict) -> dict:
     t0 = time.perf_counter()
     model = models.load_model(spec)
     t1 = time.perf_counter()
-    equations = model.equations
+    equations = model.equations()
     t2 = time.perf_counter()
     cpu_before = _cpu_self()
     system = model.compiled()

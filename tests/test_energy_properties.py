@@ -308,7 +308,7 @@ def graph_specs(draw, *, passive=("I", "C", "R"), nonlinear=True, sources=False,
         # causality (a C loop or I cutset closed through junctions): ask it, with every C linear
         spec = spec.with_ports(replace(p, law="stiffness", b=0.0) if p.law == "cubic" else p for p in spec.ports)
         try:
-            dependent = set(Model(build(spec)).equations.dependent)
+            dependent = set(Model(build(spec)).equations().dependent)
         except ModelError:
             assume(False)   # a causal conflict (two sources on one variable) or a degenerate junction structure
     return spec.with_ports(replace(p, law="stiffness", b=0.0) if p.name in dependent and p.law == "cubic" else p
@@ -401,7 +401,7 @@ def prepared(spec: Spec) -> tuple[Spec, Model]:
     for _ in range(2):
         model = Model(build(spec))
         try:
-            equations = model.equations
+            equations = model.equations()
         except ModelError as error:
             # documented: derivative causality fed through an algebraic loop is not supported
             event("rejected: " + ("dependent through a loop" if "not supported" in str(error) else "model error"))
@@ -424,7 +424,7 @@ def simulate(model: Model, t_end: float, **options):
 
 
 def fastest_rate(model: Model) -> float:
-    if not model.equations.state_names:
+    if not model.equations().state_names:
         return 0.0
     return float(np.max(np.abs(model.linearize().eigenvalues()), initial=0.0))
 
@@ -509,7 +509,7 @@ def test_linear_lossy_graph_is_passive(spec):
     top = float(np.max(np.abs(values), initial=0.0))
     note(f"eigenvalues {values}")
     assert np.all(values.real <= 1e-9 * max(1.0, top))
-    if not model.equations.dependent:
+    if not model.equations().dependent:
         # H = ½ xᵀQx decreases along every trajectory: Q·A + Aᵀ·Q is negative semidefinite
         Q = energy_hessian(spec, linear.states)
         lyapunov = Q @ linear.A + linear.A.T @ Q
@@ -527,7 +527,7 @@ def test_linear_lossless_graph_has_imaginary_eigenvalues(spec):
     top = float(np.max(np.abs(values), initial=0.0))
     note(f"eigenvalues {values}")
     assert np.all(np.abs(values.real) <= 1e-7 * max(top, 1e-12))
-    if not model.equations.dependent:
+    if not model.equations().dependent:
         # dH/dt = 0 for every state: Q·A is skew-symmetric
         Q = energy_hessian(spec, linear.states)
         lyapunov = Q @ linear.A + linear.A.T @ Q
@@ -574,13 +574,13 @@ def test_strategy_generates_derivative_causality_and_algebraic_loops():
     """Draw graphs from the strategies (derivation only, no compilation) and count the features."""
     seen = Counter()
 
-    @profile(40)
+    @profile(120)
     @given(st.one_of(graph_specs(sources=True), graph_specs(passive=("I", "C")),
                      graph_specs(passive=("I", "C", "R"), nonlinear=False)))
     def collect(spec):
         seen["graphs"] += 1
         try:
-            equations = Model(build(spec)).equations
+            equations = Model(build(spec)).equations()
         except ModelError:
             seen["refused"] += 1
             return
@@ -596,10 +596,10 @@ def test_strategy_generates_derivative_causality_and_algebraic_loops():
     assert seen["refused"] <= seen["graphs"] // 4, seen
     # and the hand-built examples that every property runs have both features
     for spec in (TWINS_LOSSLESS, LOOP_LOSSY, LOOP_LINEAR):
-        equations = Model(build(spec)).equations
+        equations = Model(build(spec)).equations()
         assert equations.dependent, spec.describe()
     for spec in (LOOP_LOSSY, LOOP_LINEAR, NONLINEAR_LOOP):
-        equations = Model(build(spec)).equations
+        equations = Model(build(spec)).equations()
         assert any(is_algebraic_loop(loop, spec, equations) for loop in equations.loops), spec.describe()
 
 

@@ -43,7 +43,7 @@ def test_resistor_loop_settles_to_the_nodal_solution():
 
 def test_hinged_half_car_has_12_states_and_starts_in_equilibrium():
     model = load("examples/half_car_hinged.yaml")
-    assert len(model.equations.state_names) == 12 and not model.equations.dependent
+    assert len(model.equations().state_names) == 12 and not model.equations().dependent
     flat = model.simulate(2.0, method="rk4", dt=1e-3, params={"h": 0.0})
     drift = np.max(np.abs(flat.states - flat.states[0]), axis=0)
     assert np.all(drift < 1e-9 * (1 + np.abs(flat.states[0])))

@@ -387,9 +387,9 @@ def check_spectrum(circuit: Circuit, *, count: bool = True):
     expected = mna_eigenvalues(system)
     label = circuit.describe()
     assert len(linear.states) == len(expected), f"{label}: {len(linear.states)} states {linear.states}, " \
-        f"MNA has {len(expected)} finite eigenvalues; dependent {model.equations.dependent}"
+        f"MNA has {len(expected)} finite eigenvalues; dependent {model.equations().dependent}"
     storage = sum(1 for br in circuit.branches if br.kind in "LC")
-    assert len(linear.states) + len(model.equations.dependent) == storage
+    assert len(linear.states) + len(model.equations().dependent) == storage
     if count and not circuit.twoports:
         assert len(linear.states) == expected_order(circuit), label
     assert_same_spectrum(linear.eigenvalues(), expected, label)
@@ -580,7 +580,7 @@ def test_named_spectrum(name):
     circuit = NAMED[name]
     model, linear, _ = check_spectrum(circuit)
     assert len(linear.states) == EXPECTED_STATES[name]
-    equations = model.equations
+    equations = model.equations()
     if name in ("capacitor_loop", "capacitor_loop_grounded", "capacitor_parallel", "capacitor_parallel_floating"):
         assert len(equations.dependent) == 1 and equations.dependent[0].startswith("C")
     if name in ("inductor_cutset", "inductor_cutset_mesh", "transformer_dependent"):
@@ -622,7 +622,7 @@ def test_repro_floating_parallel_capacitors():
                 ("n1", "Ra"), ("n2", "Rb")])
     model = Model(g)
     linear = model.linearize()
-    assert model.equations.dependent == ("Cb",)
+    assert model.equations().dependent == ("Cb",)
     np.testing.assert_allclose(linear.eigenvalues(), [-1 / ((ra + rb) * (ca + cb))], rtol=1e-9)
 
 
@@ -645,7 +645,7 @@ def test_repro_dependent_with_numeric_loop():
     # depend on the unknowns of an ImplicitBlock (a loop of > 3 unknowns) that is solved later; the
     # generated Python rhs raises UnboundLocalError, the C source does not compile (undeclared v16)
     model, _, _ = check_spectrum(_dependent_with_numeric_loop())
-    assert model.equations.dependent == ("L2",)
+    assert model.equations().dependent == ("L2",)
 
 
 def test_dependent_with_symbolic_loop():
@@ -659,7 +659,7 @@ def test_dependent_with_symbolic_loop():
     circuit.add("L", 5, 0, 0.5)
     circuit.add("C", 2, 0, 0.4)
     model, _, _ = check_spectrum(circuit)
-    assert model.equations.dependent == ("L2",)
+    assert model.equations().dependent == ("L2",)
 
 
 def test_repro_dependent_capacitor_input_matrix():

@@ -80,7 +80,7 @@ set_option = click.option("--set", "sets", multiple=True, metavar="NAME=VALUE", 
 def check(model):
     """Validate MODEL: structure, expressions, names and causality."""
     loaded = _load(model)
-    equations = loaded.equations
+    equations = loaded.equations()
     from powerbond.equations.display import causality_report
 
     graph = loaded.graph

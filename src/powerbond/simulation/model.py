@@ -35,6 +35,7 @@ class Model:
         self.settings = settings or SimulationSettings()
         self.source = source
         self._compiled = {}
+        self._equations = None
 
     @classmethod
     def from_file(cls, path: str | Path) -> "Model":
@@ -46,19 +47,21 @@ class Model:
         return self.graph.name
 
     # -- derivation ---------------------------------------------------------------------------
-    @cached_property
     def equations(self):
-        from powerbond.equations import derive_equations
+        """The derived :class:`~powerbond.equations.Equations` (causality, program, report); cached."""
+        if self._equations is None:
+            from powerbond.equations import derive_equations
 
-        return derive_equations(self.graph)
+            self._equations = derive_equations(self.graph)
+        return self._equations
 
     def causality(self):
-        return self.equations.causality
+        return self.equations().causality
 
     def equations_text(self, *, latex: bool = False) -> str:
         from powerbond.equations.display import equations_latex, equations_text
 
-        return equations_latex(self.equations) if latex else equations_text(self.equations)
+        return equations_latex(self.equations()) if latex else equations_text(self.equations())
 
     @cached_property
     def key(self) -> str:
@@ -78,7 +81,7 @@ class Model:
             if system is None:
                 from powerbond.codegen import compile_program
 
-                system = compile_program(self.equations.program, key=self.key, backend=backend)
+                system = compile_program(self.equations().program, key=self.key, backend=backend)
             self._compiled[backend] = system
         return self._compiled[backend]
 
@@ -141,13 +144,13 @@ class Model:
         from powerbond.equations.linearize import linearize
 
         values = self.parameter_values(params)
-        names = self.equations.state_names
+        names = self.equations().state_names
         x = self.initial_state(names, values)
         for name, value in (at or {}).items():
             if name not in names:
                 raise ModelError(Problem(f"no such state (states: {', '.join(names)})", f"operating point '{name}'"))
             x[names.index(name)] = float(value)
-        return linearize(self.equations, values, x, time=t)
+        return linearize(self.equations(), values, x, time=t)
 
 
 def load(path: str | Path) -> Model:
