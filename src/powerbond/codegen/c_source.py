@@ -64,18 +64,23 @@ class CSourceWriter:
             f"#define PB_NWORK {lay.n_work}",
             f"#define PB_BLOCK_MAX {lay.block_max}",
             f"#define PB_NBREAK {n_bp}",
+            "/* the outputs run once per output sample: optimised lightly, they compile much faster */",
+            "#if defined(__GNUC__) && !defined(__clang__)",
+            "#define PB_LIGHT __attribute__((optimize(\"O1\")))",
+            "#else",
+            "#define PB_LIGHT",
+            "#endif",
             f"static int pb_rhs_impl({SIGNATURE.format(out='dx')});",
-            f"static int pb_outputs_impl({SIGNATURE.format(out='y')});",
+            f"static int pb_outputs_impl({SIGNATURE.format(out='y')}) PB_LIGHT;",
             f"static int pb_jacobian_impl({SIGNATURE.format(out='J')});",
             "",
         ]
         parts = ["\n".join(head), runtime_text()]
         parts += [self._block_function(b) for b in lay.blocks]
-        steps = self._steps()
-        dx = [f"    dx[{i}] = {self.printer.expr(e)};" for i, e in enumerate(prog.derivatives)]
-        y = [f"    y[{i}] = {self.printer.expr(e)};" for i, e in enumerate(prog.outputs)]
-        parts.append(self._function("pb_rhs_impl", "dx", steps + dx))
-        parts.append(self._function("pb_outputs_impl", "y", steps + y))
+        per_step = self._steps()
+        steps = [line for lines in per_step for line in lines]
+        parts.append(self._function("pb_rhs_impl", "dx", self._interleaved(per_step, "dx", prog.derivatives)))
+        parts.append(self._function("pb_outputs_impl", "y", self._interleaved(per_step, "y", prog.outputs)))
         parts.append(self._jacobian(steps))
         bps = [f"    out[{i}] = {self.printer.expr(e)};" for i, e in enumerate(prog.breakpoints)]
         parts.append("int pb_breakpoints(const double *p, double *out) {\n    (void)p; (void)out;\n"
@@ -104,13 +109,32 @@ class CSourceWriter:
         body += [f"    J[{i * nx + j}] += {self.printer.expr(e)};" for i, j, e in lay.jacobian_entries]
         return self._function("pb_jacobian_impl", "J", body)
 
-    def _steps(self) -> list[str]:
+    def _interleaved(self, per_step: list[list[str]], out: str, exprs) -> list[str]:
+        """The steps, each result stored as soon as its last operand exists (short live ranges)."""
+        defined_at: dict = {}
+        for index, step in enumerate(self.program.steps):
+            targets = [step.target] if isinstance(step, Assign) else list(step.unknowns) + [a.target for a in step.inner]
+            for target in targets:
+                defined_at[target] = index
+        stores: dict[int, list[str]] = {}
+        for i, expr in enumerate(exprs):
+            ready = max((defined_at.get(s, -1) for s in expr.free_symbols), default=-1)
+            stores.setdefault(ready, []).append(f"    {out}[{i}] = {self.printer.expr(expr)};")
+        body = list(stores.get(-1, []))
+        for index, lines in enumerate(per_step):
+            body += lines + stores.get(index, [])
+        return body
+
+    def _steps(self) -> list[list[str]]:
+        """The C lines of each program step."""
         names, pr = self.layout.names, self.printer
-        lines: list[str] = []
+        result: list[list[str]] = []
         for step in self.program.steps:
             if isinstance(step, Assign):
-                lines.append(f"    const double {names[step.target]} = {pr.expr(step.expr)};")
+                result.append([f"    const double {names[step.target]} = {pr.expr(step.expr)};"])
                 continue
+            lines: list[str] = []
+            result.append(lines)
             b = self._blocks[id(step)]
             m, off = b.size, b.offset
             unknowns = [names[u] for u in step.unknowns]
@@ -130,7 +154,7 @@ class CSourceWriter:
                 "    }",
             ]
             lines += [f"    const double {names[a.target]} = {pr.expr(a.expr)};" for a in step.inner]
-        return lines
+        return result
 
     def _block_function(self, b: BlockLayout) -> str:
         pr = CPrinter(b.local_names(self.layout.names))

@@ -135,8 +135,8 @@ class CompiledSystem:
         n_rows = int(np.count_nonzero(flags))
         x = self._vec(x0, self.n_states, "x0").copy()
         p = self._vec(p, self.n_parameters, "p")
-        out_x = np.full((n_rows, self.n_states), np.nan)
-        out_y = np.full((n_rows, self.n_outputs), np.nan)
+        out_x = np.empty((n_rows, self.n_states))
+        out_y = np.empty((n_rows, self.n_outputs))
         status, n_written, fail_t = self._impl.integrate(code, stops, flags, float(dt), x, p, self._work, out_x, out_y)
         ok = status == 0
         return FixedStepRun(out_x=out_x, out_y=out_y, n_written=int(n_written), status=int(status),

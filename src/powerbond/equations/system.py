@@ -76,8 +76,10 @@ class Equations:
 
 
 def derive_equations(graph: BondGraph) -> Equations:
-    """Causality, assignments, loops, dependent storage, outputs → :class:`Equations`."""
-    graph.check()
+    """Causality, assignments, loops, dependent storage, outputs → :class:`Equations`.
+
+    The graph must be valid (``graph.check()``, as :class:`~powerbond.Model` does on creation).
+    """
     causality, form, steps, loops = _causal_steps(graph)
 
     storage = list(form.storage.values())
@@ -144,14 +146,16 @@ def _attempt(graph: BondGraph, forced: frozenset[str]):
 
 
 def _outputs(graph: BondGraph, form: CausalForm) -> list[Output]:
+    """Computed signals: dependent storage values, one-port e and f, and the e and f of the bonds
+    that join no one-port element. Powers and the other bonds' variables follow from these
+    (``Result``), so nothing is computed twice."""
     outputs = [Output(str(s.symbol), s.symbol) for s in form.storage.values() if not s.integral]
     for name, element in graph.elements.items():
-        if not element.kind.is_one_port:
-            continue
-        bond = graph.one_port_bond(name)
-        e, f = form.effort[bond.index], form.flow[bond.index]
-        outputs += [Output(f"{name}.e", e), Output(f"{name}.f", f), Output(f"{name}.power", bond.sign_at(name) * e * f)]
+        if element.kind.is_one_port:
+            bond = graph.one_port_bond(name)
+            outputs += [Output(f"{name}.e", form.effort[bond.index]), Output(f"{name}.f", form.flow[bond.index])]
     for bond in graph.bonds:
-        outputs += [Output(f"bond{bond.index + 1}.e", form.effort[bond.index]),
-                    Output(f"bond{bond.index + 1}.f", form.flow[bond.index])]
+        if not any(graph.elements[end].kind.is_one_port for end in (bond.tail, bond.head)):
+            outputs += [Output(f"bond{bond.index + 1}.e", form.effort[bond.index]),
+                        Output(f"bond{bond.index + 1}.f", form.flow[bond.index])]
     return outputs

@@ -47,6 +47,8 @@ class BondGraph:
     bonds: list[Bond] = field(default_factory=list)
     parameters: dict[str, Expr] = field(default_factory=dict)
     parameter_lines: dict[str, int] = field(default_factory=dict)
+    _index: dict[str, list[Bond]] = field(default_factory=dict, init=False, repr=False, compare=False)
+    _index_size: int = field(default=-1, init=False, repr=False, compare=False)
 
     # -- building -----------------------------------------------------------------------
     def add(self, element: Element) -> Element:
@@ -67,7 +69,15 @@ class BondGraph:
 
     # -- queries ------------------------------------------------------------------------
     def bonds_of(self, name: str) -> list[Bond]:
-        return [bond for bond in self.bonds if name in (bond.tail, bond.head)]
+        """The bonds at ``name``, in bond order (an index by element, rebuilt when bonds change)."""
+        if self._index_size != len(self.bonds):
+            index: dict[str, list[Bond]] = {}
+            for bond in self.bonds:
+                index.setdefault(bond.tail, []).append(bond)
+                if bond.head != bond.tail:
+                    index.setdefault(bond.head, []).append(bond)
+            self._index, self._index_size = index, len(self.bonds)
+        return list(self._index.get(name, ()))
 
     def one_port_bond(self, name: str) -> Bond:
         (bond,) = self.bonds_of(name)

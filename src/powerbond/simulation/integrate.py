@@ -93,7 +93,7 @@ def _fixed(system, method, times, bps, x0, p, dt) -> RawRun:
     is_output = np.isin(stops, times)
     run = system.integrate_fixed(method, stops, is_output, x0, p, dt)
     k = run.n_written
-    return RawRun(t=times[:k].copy(), x=run.out_x[:k].copy(), y=run.out_y[:k].copy(), success=run.status == 0,
+    return RawRun(t=times[:k], x=run.out_x[:k], y=run.out_y[:k], success=run.status == 0,
                   message=run.message, fail_time=run.fail_time, fail_state=run.fail_state, method=method)
 
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from functools import cached_property
+from functools import cache, cached_property
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +21,17 @@ from powerbond.modelfile import SimulationSettings, load_graph
 
 from .result import Result
 
-CODE_VERSION = "1"
+@cache
+def code_fingerprint() -> str:
+    """A hash of the sources that turn a graph into compiled code: a cached build from another
+    version of them is never reused."""
+    root = Path(__file__).resolve().parent.parent
+    digest = hashlib.sha256()
+    for package in ("expr", "graph", "causality", "equations", "codegen"):
+        for path in sorted((root / package).iterdir()):
+            if path.suffix in (".py", ".c"):
+                digest.update(path.name.encode() + path.read_bytes())
+    return digest.hexdigest()[:16]
 DEFAULT_T_END = 10.0
 DEFAULT_METHOD = "LSODA"
 
@@ -66,7 +76,7 @@ class Model:
     @cached_property
     def key(self) -> str:
         """Content hash of the structure and laws (parameter values excluded)."""
-        text = json.dumps({"graph": self.graph.canonical(), "code": CODE_VERSION}, sort_keys=True)
+        text = json.dumps({"graph": self.graph.canonical(), "code": code_fingerprint()}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:32]
 
     def compiled(self, *, backend: str = "auto"):
@@ -134,9 +144,16 @@ class Model:
     def _result(self, system, run) -> Result:
         storage = [f"{name}.{'p' if e.kind is Kind.I else 'q'}" for name, e in self.graph.elements.items() if e.kind.is_storage]
         one_ports = [name for name, e in self.graph.elements.items() if e.kind.is_one_port]
+        signs = {name: self.graph.one_port_bond(name).sign_at(name) for name in one_ports}
+        aliases = {}
+        for bond in self.graph.bonds:
+            ends = [end for end in (bond.head, bond.tail) if end in signs]
+            if ends:
+                aliases[bond.index + 1] = ends[0]
         return Result(t=np.asarray(run.t), states=np.asarray(run.x), outputs=np.asarray(run.y),
                       state_names=tuple(system.state_names), output_names=tuple(system.output_names),
                       storage_names=tuple(storage), element_names=tuple(one_ports), method=run.method,
+                      power_sign=signs, bond_alias=aliases, n_bonds=len(self.graph.bonds),
                       success=run.success, message=run.message)
 
     def linearize(self, *, params: dict[str, float] | None = None, at: dict[str, float] | None = None, t: float = 0.0):

@@ -9,7 +9,7 @@ bond's ``bondN.e``, ``bondN.f`` and ``bondN.power`` (tail → head).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +25,9 @@ class Result:
     storage_names: tuple[str, ...]
     element_names: tuple[str, ...]
     method: str
+    power_sign: dict[str, int] = field(default_factory=dict)
+    bond_alias: dict[int, str] = field(default_factory=dict)
+    n_bonds: int = 0
     success: bool = True
     message: str = ""
 
@@ -39,9 +42,15 @@ class Result:
             return self.states[:, self._state_index[name]]
         if name in self._output_index:
             return self.outputs[:, self._output_index[name]]
-        if name.endswith(".power") and name.startswith("bond"):
-            stem = name[: -len(".power")]
-            return self[stem + ".e"] * self[stem + ".f"]
+        stem, _, variable = name.rpartition(".")
+        if variable == "power" and stem in self.power_sign:
+            return self.power_sign[stem] * self[f"{stem}.e"] * self[f"{stem}.f"]
+        if stem.startswith("bond") and stem[4:].isdigit() and variable in ("e", "f", "power"):
+            number = int(stem[4:])
+            if number in self.bond_alias and variable != "power":
+                return self[f"{self.bond_alias[number]}.{variable}"]
+            if variable == "power" and 1 <= number <= self.n_bonds:
+                return self[f"{stem}.e"] * self[f"{stem}.f"]
         raise KeyError(f"no signal '{name}' (signals: {', '.join(self.columns()[:20])}, …)")
 
     def columns(self, *, bonds: bool = False) -> list[str]:
@@ -49,8 +58,7 @@ class Result:
         for element in self.element_names:
             names += [f"{element}.e", f"{element}.f", f"{element}.power"]
         if bonds:
-            count = sum(1 for name in self.output_names if name.startswith("bond") and name.endswith(".e"))
-            for number in range(1, count + 1):
+            for number in range(1, self.n_bonds + 1):
                 names += [f"bond{number}.e", f"bond{number}.f", f"bond{number}.power"]
         return names
 
