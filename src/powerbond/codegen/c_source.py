@@ -64,22 +64,23 @@ class CSourceWriter:
             f"#define PB_NWORK {lay.n_work}",
             f"#define PB_BLOCK_MAX {lay.block_max}",
             f"#define PB_NBREAK {n_bp}",
-            "/* the outputs run once per output sample: optimised lightly, they compile much faster */",
+            "/* outputs and jacobian are not optimised: they compile 3x faster and run rarely (the rhs gets -O2) */",
             "#if defined(__GNUC__) && !defined(__clang__)",
-            "#define PB_LIGHT __attribute__((optimize(\"O1\")))",
+            "#define PB_LIGHT __attribute__((optimize(\"O0\")))",
             "#else",
             "#define PB_LIGHT",
             "#endif",
             f"static int pb_rhs_impl({SIGNATURE.format(out='dx')});",
             f"static int pb_outputs_impl({SIGNATURE.format(out='y')}) PB_LIGHT;",
-            f"static int pb_jacobian_impl({SIGNATURE.format(out='J')});",
+            f"static int pb_jacobian_impl({SIGNATURE.format(out='J')}) PB_LIGHT;",
             "",
         ]
         parts = ["\n".join(head), runtime_text()]
         parts += [self._block_function(b) for b in lay.blocks]
         per_step = self._steps()
         steps = [line for lines in per_step for line in lines]
-        parts.append(self._function("pb_rhs_impl", "dx", self._interleaved(per_step, "dx", prog.derivatives)))
+        rhs_order = self._demand_order(prog.derivatives)
+        parts.append(self._function("pb_rhs_impl", "dx", self._interleaved(per_step, "dx", prog.derivatives, rhs_order)))
         parts.append(self._function("pb_outputs_impl", "y", self._interleaved(per_step, "y", prog.outputs)))
         parts.append(self._jacobian(steps))
         bps = [f"    out[{i}] = {self.printer.expr(e)};" for i, e in enumerate(prog.breakpoints)]
@@ -109,20 +110,62 @@ class CSourceWriter:
         body += [f"    J[{i * nx + j}] += {self.printer.expr(e)};" for i, j, e in lay.jacobian_entries]
         return self._function("pb_jacobian_impl", "J", body)
 
-    def _interleaved(self, per_step: list[list[str]], out: str, exprs) -> list[str]:
-        """The steps, each result stored as soon as its last operand exists (short live ranges)."""
+    def _demand_order(self, exprs) -> list[int]:
+        """Step indices in depth-first post-order from ``exprs``: each value is computed just before
+        its first use (short live ranges, fewer register spills); steps nothing needs are left out."""
+        steps = self.program.steps
+        producer: dict = {}
+        for index, step in enumerate(steps):
+            targets = [step.target] if isinstance(step, Assign) else list(step.unknowns) + [a.target for a in step.inner]
+            for target in targets:
+                producer[target] = index
+
+        def needs(index: int) -> list[int]:
+            step = steps[index]
+            if isinstance(step, Assign):
+                symbols = step.expr.free_symbols
+            else:
+                symbols = set().union(*(e.free_symbols for e in step.residuals), *(a.expr.free_symbols for a in step.inner),
+                                      *(d.free_symbols for row in step.jacobian for d in row))
+            return sorted({producer[s] for s in symbols if s in producer and producer[s] != index})
+
+        order: list[int] = []
+        done: set[int] = set()
+        for expr in exprs:
+            roots = sorted({producer[s] for s in expr.free_symbols if s in producer})
+            for root in roots:
+                stack = [(root, iter(needs(root)))]
+                while stack:
+                    index, pending = stack[-1]
+                    if index in done:
+                        stack.pop()
+                        continue
+                    nxt = next((i for i in pending if i not in done), None)
+                    if nxt is None:
+                        done.add(index)
+                        order.append(index)
+                        stack.pop()
+                    else:
+                        stack.append((nxt, iter(needs(nxt))))
+        return order
+
+    def _interleaved(self, per_step: list[list[str]], out: str, exprs, order: list[int] | None = None) -> list[str]:
+        """The steps (in ``order``, default all in program order), each result stored as soon as its
+        last operand exists (short live ranges)."""
         defined_at: dict = {}
         for index, step in enumerate(self.program.steps):
             targets = [step.target] if isinstance(step, Assign) else list(step.unknowns) + [a.target for a in step.inner]
             for target in targets:
                 defined_at[target] = index
+        order = list(range(len(per_step))) if order is None else order
+        position = {index: k for k, index in enumerate(order)}
         stores: dict[int, list[str]] = {}
         for i, expr in enumerate(exprs):
-            ready = max((defined_at.get(s, -1) for s in expr.free_symbols), default=-1)
+            ready = max((position[defined_at[s]] for s in expr.free_symbols if s in defined_at), default=-1)
             stores.setdefault(ready, []).append(f"    {out}[{i}] = {self.printer.expr(expr)};")
         body = list(stores.get(-1, []))
-        for index, lines in enumerate(per_step):
-            body += lines + stores.get(index, [])
+        for k, index in enumerate(order):
+            body += per_step[index] + stores.get(k, [])
         return body
 
     def _steps(self) -> list[list[str]]:

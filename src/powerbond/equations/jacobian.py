@@ -12,6 +12,25 @@ import sympy
 from .program import Assign, Step
 
 
+def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
+    """∂expr/∂symbol, with fast paths for the sums, products and quotients junctions and linear
+    laws produce (sympy's general ``diff`` is far slower on thousands of small expressions)."""
+    if expr == symbol:
+        return sympy.Integer(1)
+    if symbol not in expr.free_symbols:
+        return sympy.Integer(0)
+    if expr.is_Add:
+        return sympy.Add(*[partial(arg, symbol) for arg in expr.args])
+    if expr.is_Mul:
+        holding = [arg for arg in expr.args if symbol in arg.free_symbols]
+        if len(holding) == 1:
+            rest = sympy.Mul(*[arg for arg in expr.args if arg is not holding[0]])
+            return rest * partial(holding[0], symbol)
+    if expr.is_Pow and expr.base == symbol and symbol not in expr.exp.free_symbols:
+        return expr.exp * symbol ** (expr.exp - 1)
+    return sympy.diff(expr, symbol)
+
+
 def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: list[sympy.Symbol]
                      ) -> tuple[list[Assign], list[tuple[int, int, sympy.Expr]]] | None:
     if any(not isinstance(step, Assign) for step in steps):
@@ -26,11 +45,11 @@ def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: l
             inner = gradient.get(symbol)
             if not inner:
                 continue
-            partial = sympy.diff(expr, symbol)
-            if partial == 0:
+            slope = partial(expr, symbol)
+            if slope == 0:
                 continue
             for j, d in inner.items():
-                total[j] = total.get(j, sympy.Integer(0)) + partial * d
+                total[j] = total.get(j, sympy.Integer(0)) + slope * d
         return {j: d for j, d in total.items() if d != 0}
 
     for step in steps:
