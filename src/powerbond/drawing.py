@@ -25,9 +25,10 @@ def to_dot(graph: BondGraph) -> str:
     dot = graphviz.Digraph(graph.name, graph_attr={"rankdir": "LR", "fontsize": "10"},
                            node_attr={"shape": "plaintext", "fontname": "Helvetica"})
     for name, element in graph.elements.items():
-        label = element.kind.value if element.kind.is_junction else f"{element.kind.value}:{name}"
-        tooltip = name if element.kind.is_junction else element.kind.value
-        dot.node(name, label, tooltip=tooltip)
+        if element.kind.is_junction:
+            dot.node(name, element.kind.value, xlabel=f"<<font point-size='8'>{name}</font>>", tooltip=name)
+        else:
+            dot.node(name, f"{element.kind.value}:{name}", tooltip=element.kind.value)
     for bond in graph.bonds:
         setter = causality.effort_from[bond.index]
         stroke_at_head = setter == bond.tail

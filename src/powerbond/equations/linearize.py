@@ -18,6 +18,7 @@ from scipy.optimize import root
 
 from powerbond.errors import SimulationError
 
+from .jacobian import partial
 from .program import Assign, ImplicitBlock
 from .system import Equations
 
@@ -73,7 +74,7 @@ def linearize(equations: Equations, parameters: dict[str, float], state: np.ndar
         point = values if extra is None else {**values, **extra}
         for symbol in expr.free_symbols:
             if symbol in grads:
-                total += _number(sympy.diff(expr, symbol), point) * grads[symbol]
+                total += _number(partial(expr, symbol), point) * grads[symbol]
         return total
 
     for step in program.steps:
