@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import sympy
 
-from powerbond import BondGraph, I, One, R, Se, Zero, load
+from powerbond import BondGraph, I, Model, One, R, Se, Zero, load
 from powerbond.equations import derive_equations
 from powerbond.modelfile import load_graph
 
@@ -81,15 +81,30 @@ def test_nonlinear_resistor_needed_inverted_is_solved_numerically_and_reported()
     assert equations.program.implicit_blocks
 
 
-def test_cubic_spring_inverse_is_not_taken_symbolically_but_linear_is():
+@pytest.mark.parametrize("law, how", [("k*f + k3*f**3", "numeric"), ("k*f + 1", "symbolic"),
+                                       ("k*exp(f) - k", "symbolic"), ("k*f*abs(f)", "numeric")])
+def test_law_inversion_symbolic_only_where_the_inverse_is_unique(law, how):
+    """A resistor given as an effort law that receives its effort: the law is inverted."""
     graph = BondGraph("inverse")
+    graph.parameter("k", 3.0)
+    graph.parameter("k3", 0.5)
+    for element in (Se("u", 1.0), Zero("n"), R("r", effort=law), R("rr", resistance=1.0)):
+        graph.add(element)
+    for tail, head in (("u", "n"), ("n", "r"), ("n", "rr")):
+        graph.connect(tail, head)
+    assert derive_equations(graph).inverted == {"r": how}
+
+
+def test_flow_law_is_used_as_written_when_the_resistor_receives_effort():
+    graph = BondGraph("as_written")
     graph.parameter("k", 3.0)
     for element in (Se("u", 1.0), Zero("n"), R("r", flow="e/k"), R("rr", resistance=1.0)):
         graph.add(element)
     for tail, head in (("u", "n"), ("n", "r"), ("n", "rr")):
         graph.connect(tail, head)
-    # both resistors receive the effort: a flow law is used as written, nothing inverted
-    assert derive_equations(graph).inverted == {}
+    equations = derive_equations(graph)
+    assert equations.inverted == {}
+    assert Model(graph).simulate(1.0, method="rk4", dt=0.1)["r.f"][-1] == pytest.approx(1.0 / 3.0)
 
 
 def test_equations_text_names_elements_like_seed_fig_3_5():

@@ -84,8 +84,9 @@ def check(model):
     from powerbond.equations.display import causality_report
 
     graph = loaded.graph
+    count = len(equations.state_names)
     click.echo(f"{loaded.name}: ok — {len(graph.elements)} elements, {len(graph.bonds)} bonds, "
-               f"{len(equations.state_names)} states")
+               f"{count} state{'' if count == 1 else 's'}")
     for line in causality_report(equations):
         if line == "causality:":
             break

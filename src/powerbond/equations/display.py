@@ -18,8 +18,10 @@ def causality_report(equations: Equations) -> list[str]:
         lines.append("derivative causality (eliminated, not states): " + ", ".join(equations.dependent))
     for loop in equations.loops:
         kind = "linear" if loop.linear else "nonlinear"
-        lines.append(f"algebraic loop through {', '.join(loop.elements)}: {kind}, solved {loop.method}ally "
-                     f"for {', '.join(loop.unknowns)}")
+        dependent = [name for name in loop.elements if name in equations.dependent]
+        what = (f"elimination of {', '.join(dependent)} (through {', '.join(n for n in loop.elements if n not in dependent)})"
+                if dependent else f"algebraic loop through {', '.join(loop.elements)}")
+        lines.append(f"{what}: {kind}, solved {loop.method}ally for {', '.join(loop.unknowns)}")
     for name, how in equations.inverted.items():
         lines.append(f"law of '{name}' inverted {how}ally" + (" (solved at run time)" if how == "numeric" else ""))
     if causality.arbitrary:
