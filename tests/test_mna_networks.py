@@ -478,8 +478,19 @@ def test_closed_form_divider_dc():
 
 
 # -- random circuits ----------------------------------------------------------------------------------
-PLAIN_SEEDS = list(range(30))
-TWOPORT_SEEDS = list(range(100, 110))
+PLAIN_SEEDS = list(range(30)) + list(range(420, 450))
+TWOPORT_SEEDS = list(range(100, 110)) + list(range(300, 328)) + list(range(329, 336))
+
+# Known limitation (docs/conventions.md §3.2): a dependent storage element whose imposed variable
+# depends on another dependent element's output (here through a gyrator and a capacitor loop) is
+# refused with a message naming it, rather than differentiated twice.
+LIMITATION = "derivative causality chained through another dependent element (not supported)"
+
+
+@pytest.mark.xfail(strict=True, raises=ModelError, reason=LIMITATION)
+@pytest.mark.parametrize("seed, twoports", [(328, True), (513, False)])
+def test_chained_derivative_causality_is_refused_clearly(seed, twoports):
+    check_spectrum(random_circuit(seed, twoports=twoports, source=seed % 2 == 0))
 
 
 @pytest.mark.parametrize("seed", PLAIN_SEEDS)

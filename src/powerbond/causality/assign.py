@@ -151,71 +151,160 @@ def _conflict_error(graph: BondGraph, conflict: _Conflict) -> ModelError:
     return ModelError(Problem(message, f"{label} '{conflict.node}'", node.line if node else None), source=graph.name)
 
 
-def assign_causality(graph: BondGraph, *, derivative: frozenset[str] = frozenset()) -> Causality:
+def assign_causality(graph: BondGraph, *, flipped: frozenset[str] = frozenset(),
+                     lookahead: bool = False) -> Causality:
     """Assign causality to every bond (sources → storage, integral preferred → resistors → arbitrary).
 
-    Storage elements named in ``derivative`` prefer derivative causality (used when integral
-    causality of all of them leaves a singular junction structure, docs/conventions.md §3.1).
+    Elements named in ``flipped`` prefer the other causality: derivative for a storage element,
+    flow out instead of effort out for a resistor (used when the preferred choices leave a singular
+    junction structure, docs/conventions.md §3.1).
+    With ``lookahead`` every free choice is kept only if the rest of the graph can still be
+    completed (slower; used when the plain order paints itself into a corner).
     """
     state = _Assignment(graph)
-    elements = graph.elements
-
-    def attempt(bond: Bond, setter: str, origin: str) -> bool:
-        saved = state.snapshot()
-        try:
-            state.set(bond, setter, origin)
-            return True
-        except _Conflict:
-            state.restore(saved)
-            return False
-
     try:
-        for name, element in elements.items():
+        for name, element in graph.elements.items():
             if element.kind.is_source:
                 bond = graph.one_port_bond(name)
                 setter = name if element.kind.is_effort_source else bond.other(name)
                 state.set(bond, setter, name)
     except _Conflict as conflict:
         raise _conflict_error(graph, conflict) from None
-
-    for name, element in elements.items():
-        if not element.kind.is_storage:
-            continue
-        bond = graph.one_port_bond(name)
-        if state.effort_from[bond.index] is not None:
-            continue
-        integral = bond.other(name) if element.kind is Kind.I else name
-        dependent = name if element.kind is Kind.I else bond.other(name)
-        order = (dependent, integral) if name in derivative else (integral, dependent)
-        if not any(attempt(bond, setter, name) for setter in order):
-            raise IncompleteCausality(Problem("causal conflict: neither integral nor derivative causality fits",
-                                     f"element '{name}'", element.line), source=graph.name)
-
-    for name, element in elements.items():
-        if element.kind is not Kind.R:
-            continue
-        bond = graph.one_port_bond(name)
-        if state.effort_from[bond.index] is not None:
-            continue
-        effort_out, flow_out = name, bond.other(name)
-        preferred = (flow_out, effort_out) if "flow" in element.laws else (effort_out, flow_out)
-        if not any(attempt(bond, setter, name) for setter in preferred):
-            raise IncompleteCausality(Problem("causal conflict: no causality fits this resistor", f"element '{name}'",
-                                     element.line), source=graph.name)
-
-    arbitrary = []
-    for bond in graph.bonds:
-        if state.effort_from[bond.index] is not None:
-            continue
-        if not (attempt(bond, bond.tail, bond.tail) or attempt(bond, bond.head, bond.head)):
-            raise IncompleteCausality(Problem("causal conflict: no causality fits this bond", str(bond), bond.line),
-                             source=graph.name)
-        arbitrary.append(bond.index)
-
+    arbitrary = _complete(state, _decisions(graph, flipped), lookahead=lookahead)
     effort_from = {index: setter for index, setter in state.effort_from.items()}
     _check_complete(graph, effort_from)
     element_causality, dependent = _describe(graph, effort_from)
     return Causality(effort_from, element_causality, tuple(dependent), tuple(arbitrary))
+
+
+def _decisions(graph: BondGraph, flipped: frozenset[str]) -> list[tuple[Bond, tuple[str, str], str | None]]:
+    """The free choices in SCAP order: (bond, setters to try in order, the element deciding or None)."""
+    storage, resistors = [], []
+    for name, element in graph.elements.items():
+        if element.kind.is_storage:
+            bond = graph.one_port_bond(name)
+            integral = bond.other(name) if element.kind is Kind.I else name
+            dependent = name if element.kind is Kind.I else bond.other(name)
+            storage.append((bond, (dependent, integral) if name in flipped else (integral, dependent), name))
+        elif element.kind is Kind.R:
+            bond = graph.one_port_bond(name)
+            effort_out, flow_out = name, bond.other(name)
+            preferred = (flow_out, effort_out) if "flow" in element.laws else (effort_out, flow_out)
+            resistors.append((bond, preferred[::-1] if name in flipped else preferred, name))
+    return storage + resistors + [(bond, (bond.tail, bond.head), None) for bond in graph.bonds]
+
+
+def _complete(state: _Assignment, decisions, *, lookahead: bool) -> list[int]:
+    """Take the decisions still open, each propagated; return the bonds decided arbitrarily.
+
+    Plain: each decision takes its first option that does not conflict (SCAP). With ``lookahead``:
+    a depth-first search that backtracks over the later decisions before giving up an earlier
+    one, so the first complete assignment in preference order is found (integral causality for
+    the earliest storage elements, then the resistors' preferences).
+    """
+    if lookahead:
+        found = _search(state, decisions)
+        if found is None:
+            raise IncompleteCausality(Problem("causal conflict: no causality completes this graph", "causality"),
+                                      source=state.graph.name)
+        return found
+    arbitrary = []
+    for bond, setters, owner in decisions:
+        if state.effort_from[bond.index] is not None:
+            continue
+        for setter in setters:
+            saved = state.snapshot()
+            try:
+                state.set(bond, setter, owner or setter)
+                break
+            except _Conflict:
+                state.restore(saved)
+        else:
+            element = state.graph.elements.get(owner) if owner else None
+            where = f"element '{owner}'" if owner else str(bond)
+            raise IncompleteCausality(Problem("causal conflict: no causality fits here", where,
+                                              element.line if element else bond.line), source=state.graph.name)
+        if owner is None:
+            arbitrary.append(bond.index)
+    return arbitrary
+
+
+def _search(state: _Assignment, decisions, *, budget: int = 50_000) -> list[int] | None:
+    """Depth-first search over the open decisions (options in preference order) for a complete
+    assignment whose 0- and 1-junctions have no causal cycle of their own; None if none is found."""
+    frames: list[list] = []  # [decision index, next option, state before the decision]
+    k = 0
+    while True:
+        while k < len(decisions) and state.effort_from[decisions[k][0].index] is not None:
+            k += 1
+        if k == len(decisions):
+            if not _junction_cycle(state.graph, state.effort_from):
+                return [decisions[f[0]][0].index for f in frames if decisions[f[0]][2] is None]
+        else:
+            frames.append([k, 0, state.snapshot()])
+        while True:
+            if not frames:
+                return None
+            frame = frames[-1]
+            index, option, saved = frame
+            bond, setters, owner = decisions[index]
+            state.restore(saved)
+            if option >= len(setters):
+                frames.pop()
+                continue
+            frame[1] += 1
+            budget -= 1
+            if budget < 0:
+                return None
+            try:
+                state.set(bond, setters[option], owner or setters[option])
+            except _Conflict:
+                continue
+            k = index + 1
+            break
+
+
+def _junction_cycle(graph: BondGraph, effort_from: dict[int, str]) -> bool:
+    """True when 0- and 1-junctions alone compute a bond variable from itself: a causal cycle of
+    unit gain that leaves its variables undetermined. (A cycle through a TF or GY may be regular;
+    the equations layer checks such loops numerically.)"""
+    edges: dict[tuple[str, int], list[tuple[str, int]]] = {}
+
+    def depends(target, source):
+        edges.setdefault(source, []).append(target)
+
+    for name, element in graph.elements.items():
+        kind = element.kind
+        bonds = graph.bonds_of(name)
+        if kind.is_junction:
+            if kind is Kind.ZERO:
+                strong = next(b for b in bonds if effort_from[b.index] != name)
+                common, summed = "e", "f"
+            else:
+                strong = next(b for b in bonds if effort_from[b.index] == name)
+                common, summed = "f", "e"
+            for bond in bonds:
+                if bond.index != strong.index:
+                    depends((common, bond.index), (common, strong.index))
+                    depends((summed, strong.index), (summed, bond.index))
+    colour: dict = {}
+    for start in list(edges):
+        if start in colour:
+            continue
+        stack = [(start, iter(edges.get(start, ())))]
+        colour[start] = 1
+        while stack:
+            node, successors = stack[-1]
+            nxt = next(successors, None)
+            if nxt is None:
+                colour[node] = 2
+                stack.pop()
+            elif colour.get(nxt) == 1:
+                return True
+            elif nxt not in colour:
+                colour[nxt] = 1
+                stack.append((nxt, iter(edges.get(nxt, ()))))
+    return False
 
 
 def _check_complete(graph: BondGraph, effort_from: dict[int, str]) -> None:

@@ -127,7 +127,11 @@ def _block(block: ImplicitBlock, values: dict, grads: dict, gradient) -> None:
         point = {**values, **{u: sympy.Float(float(g)) for u, g in zip(unknowns, guess)}}
         return [_number(r, point) for r in residuals]
 
-    solution = root(equations_at, np.zeros(len(unknowns)), method="hybr")
+    def jacobian_at(guess):
+        point = {**values, **{u: sympy.Float(float(g)) for u, g in zip(unknowns, guess)}}
+        return np.array([[_number(d, point) for d in row] for row in block.jacobian])
+
+    solution = root(equations_at, np.zeros(len(unknowns)), jac=jacobian_at, method="lm")
     if solution.success:
         point = solution.x
     elif len(unknowns) == 1:

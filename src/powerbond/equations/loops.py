@@ -20,6 +20,9 @@ from .laws import is_linear_in
 from .program import Assign, ImplicitBlock, Step
 
 SYMBOLIC_LIMIT = 3
+#: A linear loop that a dependent storage element's imposed variable passes through is solved
+#: symbolically up to this size, so that the variable can be differentiated.
+DIFFERENTIABLE_LIMIT = 8
 
 
 class SingularLoop(Exception):
@@ -60,8 +63,9 @@ class Loop:
     linear: bool
 
 
-def order_steps(nodes: list[Node]) -> tuple[list[Step], list[Loop]]:
-    """The nodes as straight-line steps in dependency order, loops solved."""
+def order_steps(nodes: list[Node], *, symbolic_limit: int = SYMBOLIC_LIMIT) -> tuple[list[Step], list[Loop]]:
+    """The nodes as straight-line steps in dependency order, loops solved (linear ones with at most
+    ``symbolic_limit`` unknowns symbolically)."""
     producer = {node.target: index for index, node in enumerate(nodes)}
     edges = []
     for index, node in enumerate(nodes):
@@ -78,13 +82,14 @@ def order_steps(nodes: list[Node]) -> tuple[list[Step], list[Loop]]:
             steps.append(Assign(node.target, node.expr))
             continue
         inner_edges = [(a, b) for a, b in edges if a in component and b in component]
-        block_steps, loop = _solve_loop([nodes[i] for i in component], component, inner_edges)
+        block_steps, loop = _solve_loop([nodes[i] for i in component], component, inner_edges, symbolic_limit)
         steps += block_steps
         loops.append(loop)
     return steps, loops
 
 
-def _solve_loop(members: list[Node], ids: list[int], edges: list[tuple[int, int]]) -> tuple[list[Step], Loop]:
+def _solve_loop(members: list[Node], ids: list[int], edges: list[tuple[int, int]],
+                symbolic_limit: int) -> tuple[list[Step], Loop]:
     by_id = dict(zip(ids, members))
     forced = {i for i in ids if by_id[i].implicit}
     torn, inner_order = tear(ids, edges, forced=forced)
@@ -104,7 +109,7 @@ def _solve_loop(members: list[Node], ids: list[int], edges: list[tuple[int, int]
     if _is_singular(jacobian):
         raise SingularLoop(elements)
     inner_steps = [Assign(node.target, node.expr) for node in inner]
-    if linear and len(unknowns) <= SYMBOLIC_LIMIT:
+    if linear and len(unknowns) <= symbolic_limit:
         matrix = sympy.Matrix(jacobian)
         zero = {u: sympy.Integer(0) for u in unknowns}
         rhs = sympy.Matrix([-r.xreplace(zero) for r in substituted])

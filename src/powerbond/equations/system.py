@@ -15,13 +15,13 @@ import sympy
 
 from powerbond.causality import Causality, IncompleteCausality, assign_causality
 from powerbond.errors import ModelError, Problem
-from powerbond.graph import BondGraph
+from powerbond.graph import BondGraph, Kind
 
 from .breakpoints import find_breakpoints
 from .dependent import UnsupportedDependent, dependent_nodes, resolve
 from .derive import CausalForm
 from .jacobian import forward_jacobian
-from .loops import Loop, SingularLoop, order_steps
+from .loops import DIFFERENTIABLE_LIMIT, Loop, SingularLoop, order_steps
 from .program import Assign, Program
 
 
@@ -108,41 +108,79 @@ def derive_equations(graph: BondGraph) -> Equations:
 
 
 def _causal_steps(graph: BondGraph):
-    """Causality and ordered steps; a storage element whose integral causality leaves the junction
-    structure singular (a capacitor loop or inductor cutset closed through other junctions) is moved
-    to derivative causality (docs/conventions.md §3.1, step 5)."""
+    """Causality and ordered steps (docs/conventions.md §3.1, step 5).
+
+    When the plain SCAP order cannot complete the graph, it is rerun looking ahead at every choice.
+    When integral causality leaves the junction structure singular (a capacitor loop or inductor
+    cutset closed through other junctions), storage elements are moved to derivative causality, one
+    at a time, until the structure is regular.
+    """
     forced: frozenset[str] = frozenset()
-    while True:
-        outcome = _attempt(graph, forced)
+    outcome = _attempt(graph, forced, lookahead=False)
+    if isinstance(outcome, Exception):
+        outcome = _attempt(graph, forced, lookahead=True)
+    for _ in range(MAX_FLIPS):
         if not isinstance(outcome, Exception):
             return outcome
-        candidates = [name for name in reversed(graph.elements) if graph.elements[name].kind.is_storage
-                      and name not in forced]
         fallback = None
-        for name in candidates:
-            trial = _attempt(graph, forced | {name})
+        for name in _candidates(graph, outcome, forced):
+            trial = _attempt(graph, forced | {name}, lookahead=True)
             if not isinstance(trial, Exception):
                 return trial
-            if fallback is None and isinstance(trial, SingularLoop):
+            progressed = isinstance(trial, SingularLoop) and (
+                not isinstance(outcome, SingularLoop) or trial.elements != outcome.elements)
+            if fallback is None and progressed:
                 fallback = name
         if fallback is None:
-            raise ModelError(Problem(str(outcome), "causality"), source=graph.name) if isinstance(outcome, SingularLoop) else outcome
+            break
         forced = forced | {fallback}
+        outcome = _attempt(graph, forced, lookahead=True)
+    if isinstance(outcome, SingularLoop):
+        raise ModelError(Problem(str(outcome), "causality"), source=graph.name)
+    if isinstance(outcome, Exception):
+        raise outcome
+    return outcome
 
 
-def _attempt(graph: BondGraph, forced: frozenset[str]):
+def _candidates(graph: BondGraph, failure: Exception, forced: frozenset[str]) -> list[str]:
+    """Elements whose preferred causality to flip: storage elements and resistors within a few bonds
+    of a singular loop, nearest first, then every other storage element (the last declared first)."""
+    storage = [n for n in reversed(graph.elements) if graph.elements[n].kind.is_storage and n not in forced]
+    if not isinstance(failure, SingularLoop):
+        return storage
+    distance = {member: 0 for member in failure.elements}
+    frontier = list(failure.elements)
+    for hop in range(1, NEAR_HOPS + 1):
+        frontier = [b.other(n) for n in frontier for b in graph.bonds_of(n) if b.other(n) not in distance]
+        for name in frontier:
+            distance.setdefault(name, hop)
+    flippable = [n for n in reversed(graph.elements) if n not in forced and n in distance
+                 and (graph.elements[n].kind.is_storage or graph.elements[n].kind is Kind.R)]
+    near = sorted(flippable, key=lambda n: distance[n])
+    return near + [n for n in storage if n not in near]
+
+
+def _attempt(graph: BondGraph, forced: frozenset[str], *, lookahead: bool):
     try:
-        causality = assign_causality(graph, derivative=forced)
+        causality = assign_causality(graph, flipped=forced, lookahead=lookahead)
     except IncompleteCausality as error:
         return error
     form = CausalForm(graph, causality)
     try:
         steps, loops = order_steps(form.nodes)
         if causality.dependent:
-            steps, loops = order_steps(form.nodes + dependent_nodes(form, steps))
+            try:
+                extra = dependent_nodes(form, steps)
+            except UnsupportedDependent:  # ψ passes through a larger linear loop: solve it symbolically
+                extra = dependent_nodes(form, order_steps(form.nodes, symbolic_limit=DIFFERENTIABLE_LIMIT)[0])
+            steps, loops = order_steps(form.nodes + extra)
     except (SingularLoop, UnsupportedDependent) as error:
         return error
     return causality, form, steps, loops
+
+
+MAX_FLIPS = 6
+NEAR_HOPS = 3
 
 
 def _outputs(graph: BondGraph, form: CausalForm) -> list[Output]:
