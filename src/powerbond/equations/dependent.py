@@ -19,6 +19,7 @@ import sympy
 from powerbond.errors import ModelError, Problem
 
 from .derive import CausalForm, Node
+from .jacobian import partial
 from .program import Assign, ImplicitBlock, Step
 
 
@@ -57,11 +58,9 @@ def dependent_nodes(form: CausalForm, steps: list[Step]) -> list[Node]:
                 "derivative causality whose imposed variable depends on an algebraic loop solved numerically or on another "
                 "dependent element is not supported; add a compliance or a resistance",
                 f"element '{storage.name}'", element.line))
-        rate = sympy.diff(psi, form.time)
-        for state, state_rate in rates.items():
-            slope = sympy.diff(psi, state)
-            if slope != 0:
-                rate += slope * state_rate
+        rate = partial(psi, form.time)
+        for state in sorted(psi.free_symbols & rates.keys(), key=str):
+            rate += partial(psi, state) * rates[state]
         gain = sympy.diff(storage.stored_from_port, storage.port).xreplace({storage.port: psi})
         residual = storage.output_sign * storage.output - gain * rate
         nodes.append(Node(storage.output, residual, storage.name, implicit=True))
