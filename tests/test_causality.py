@@ -8,12 +8,7 @@ from powerbond.modelfile import load_graph
 
 
 def chain(*elements, bonds):
-    graph = BondGraph("test")
-    for element in elements:
-        graph.add(element)
-    for tail, head in bonds:
-        graph.connect(tail, head)
-    return graph
+    return BondGraph.from_parts("test", elements, bonds)
 
 
 def test_half_car_all_storage_integral():

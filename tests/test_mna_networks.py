@@ -611,12 +611,7 @@ def test_named_transfer(name):
 
 # -- regressions: minimal cases of bugs this comparison found (all fixed) --------------------------------------------------------------
 def _graph(elements, bonds) -> BondGraph:
-    g = BondGraph(name="repro")
-    for element in elements:
-        g.add(element)
-    for tail, head in bonds:
-        g.connect(tail, head)
-    return g
+    return BondGraph.from_parts("repro", elements, bonds)
 
 
 def test_repro_floating_parallel_capacitors():

@@ -11,14 +11,7 @@ from powerbond.graph.elements import as_expr
 
 
 def build(elements, bonds, parameters=None):
-    graph = BondGraph("modulated")
-    for name, value in (parameters or {}).items():
-        graph.parameter(name, value)
-    for element in elements:
-        graph.add(element)
-    for tail, head in bonds:
-        graph.connect(tail, head)
-    return Model(graph)
+    return Model(BondGraph.from_parts("modulated", elements, bonds, parameters=parameters))
 
 
 def test_speed_dependent_torque_source():

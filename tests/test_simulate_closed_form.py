@@ -9,14 +9,7 @@ from powerbond import C, I, Model, One, R, Se, Sf, Zero, BondGraph, load
 
 
 def graph_of(name, elements, bonds, parameters=None):
-    graph = BondGraph(name)
-    for key, value in (parameters or {}).items():
-        graph.parameter(key, value)
-    for element in elements:
-        graph.add(element)
-    for tail, head in bonds:
-        graph.connect(tail, head)
-    return graph
+    return BondGraph.from_parts(name, elements, bonds, parameters=parameters)
 
 
 def mass_spring_damper(m=2.0, k=50.0, c=1.5, x0=0.1):

@@ -51,6 +51,18 @@ class BondGraph:
     _index_size: int = field(default=-1, init=False, repr=False, compare=False)
 
     # -- building -----------------------------------------------------------------------
+    @classmethod
+    def from_parts(cls, name: str, elements, bonds, *, parameters=None) -> "BondGraph":
+        """A graph from its elements, ``(tail, head)`` bonds and ``{name: value}`` parameters."""
+        graph = cls(name)
+        for key, value in (parameters or {}).items():
+            graph.parameter(key, value)
+        for element in elements:
+            graph.add(element)
+        for tail, head in bonds:
+            graph.connect(tail, head)
+        return graph
+
     def add(self, element: Element) -> Element:
         if element.name in self.elements:
             raise ModelError(Problem("declared twice", f"element '{element.name}'", element.line))
