@@ -98,3 +98,13 @@ def test_bump_breakpoint_is_not_smeared_by_a_coarse_step():
     assert result["spring.q"][-1] == pytest.approx(0.0, abs=1e-6)
     for method in ("RK45", "LSODA"):
         assert Model(graph).simulate(1.0, method=method, output_dt=0.1)["spring.q"][-1] == pytest.approx(0.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("name", ["half_car", "gear_pair", "resistor_loop"])
+def test_python_fallback_backend_matches_the_compiled_one(name):
+    """The generated-Python backend (used where no C compiler exists) gives the same trajectory."""
+    model = load(f"examples/{name}.yaml")
+    compiled = model.simulate(1.0, method="rk4", dt=1e-3, output_dt=0.01, backend="c")
+    fallback = model.simulate(1.0, method="rk4", dt=1e-3, output_dt=0.01, backend="python")
+    assert np.allclose(compiled.states, fallback.states, rtol=1e-12, atol=1e-12)
+    assert np.allclose(compiled.outputs, fallback.outputs, rtol=1e-12, atol=1e-12)
