@@ -108,3 +108,14 @@ def test_python_fallback_backend_matches_the_compiled_one(name):
     fallback = model.simulate(1.0, method="rk4", dt=1e-3, output_dt=0.01, backend="python")
     assert np.allclose(compiled.states, fallback.states, rtol=1e-12, atol=1e-12)
     assert np.allclose(compiled.outputs, fallback.outputs, rtol=1e-12, atol=1e-12)
+
+
+def test_dt_bounds_the_step_of_variable_step_methods():
+    """A 1 ms Gaussian pulse at t = 1.5 s: a free RK45 steps over it, with --dt 0.5 ms it is resolved
+    (∫ exp(−((t − 1.5)/w)²) dt = w √π)."""
+    graph = graph_of("pulse", [Sf("pulse", "exp(-((t - 1.5)/w)**2)"), Zero("n"), C("tank", compliance=1.0)],
+                     [("pulse", "n"), ("n", "tank")], {"w": 1e-3})
+    free = Model(graph).simulate(2.0, method="RK45", output_dt=1.0)
+    bounded = Model(graph).simulate(2.0, method="RK45", output_dt=1.0, dt=5e-4)
+    assert bounded["tank.q"][-1] == pytest.approx(1e-3 * math.sqrt(math.pi), rel=1e-4)
+    assert free["tank.q"][-1] < 0.5e-3 * math.sqrt(math.pi)

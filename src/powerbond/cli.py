@@ -129,7 +129,7 @@ def linearize(model, sets, at, time, as_json):
 @main.command()
 @model_argument
 @click.option("--t-end", type=float, help="End time [s] (default: the file's simulation: section, else 10).")
-@click.option("--dt", type=float, help="Fixed step [s] for rk4 / euler-si.")
+@click.option("--dt", type=float, help="Step [s] of rk4 / euler-si; the largest step of the variable-step methods.")
 @click.option("--method", help="rk4, euler-si, or a scipy method: LSODA (default), RK45, DOP853, Radau, BDF.")
 @click.option("--output-dt", type=float, help="Output interval [s] (default t_end/1000).")
 @click.option("--rtol", type=float, help="Relative tolerance of variable-step methods (default 1e-6).")

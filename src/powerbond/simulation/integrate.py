@@ -10,7 +10,7 @@ Methods (case-insensitive):
 * ``"rk4"``, ``"euler-si"``: fixed step ``dt`` [s] (required); the whole loop runs in the backend
   (``CompiledSystem.integrate_fixed``) over the output times merged with the breakpoints;
 * ``"RK45"``, ``"DOP853"``, ``"Radau"``, ``"BDF"``, ``"LSODA"``: scipy's variable-step solvers with
-  ``rtol``/``atol``; the implicit ones get the compiled jacobian. They are driven step by step
+  ``rtol``/``atol`` (and ``dt``, when given, as the largest step); the implicit ones get the compiled jacobian. They are driven step by step
   (the solver classes behind ``scipy.integrate.solve_ivp``, with the same dense-output evaluation
   at the output times), restarted at every breakpoint, so a failure keeps every row computed so far.
 
@@ -85,7 +85,8 @@ def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: flo
         if dt is None or not (dt > 0 and math.isfinite(dt)):
             raise ValueError(f"method {key!r} needs a positive fixed step dt, got {dt!r}")
         return _fixed(system, key, times, bps, x0, p, float(dt))
-    return _scipy(system, SCIPY[key], times, bps, x0, p, rtol=rtol, atol=atol)
+    max_step = float(dt) if dt is not None and dt > 0 and math.isfinite(dt) else math.inf
+    return _scipy(system, SCIPY[key], times, bps, x0, p, rtol=rtol, atol=atol, max_step=max_step)
 
 
 def _fixed(system, method, times, bps, x0, p, dt) -> RawRun:
@@ -97,7 +98,7 @@ def _fixed(system, method, times, bps, x0, p, dt) -> RawRun:
                   message=run.message, fail_time=run.fail_time, fail_state=run.fail_state, method=method)
 
 
-def _scipy(system, method, times, bps, x0, p, *, rtol, atol) -> RawRun:
+def _scipy(system, method, times, bps, x0, p, *, rtol, atol, max_step) -> RawRun:
     edges = np.concatenate([[times[0]], bps, [times[-1]]])
     rows_t, rows_x = [times[0]], [x0.copy()]
     x = x0.copy()
@@ -110,7 +111,8 @@ def _scipy(system, method, times, bps, x0, p, *, rtol, atol) -> RawRun:
         if failure:
             break
         seg = times[(times > a) & (times <= b)]
-        x, t_last, failure = _segment(system, method, float(a), float(b), seg, x, p, rtol, atol, rows_t, rows_x)
+        x, t_last, failure = _segment(system, method, float(a), float(b), seg, x, p, rtol, atol, max_step,
+                                      rows_t, rows_x)
     y = np.empty((len(rows_t), system.n_outputs))
     for i, (ti, xi) in enumerate(zip(rows_t, rows_x)):
         try:
@@ -127,7 +129,7 @@ def _scipy(system, method, times, bps, x0, p, *, rtol, atol) -> RawRun:
                   fail_time=None, fail_state=None, method=method)
 
 
-def _segment(system, method, a, b, seg_times, x, p, rtol, atol, rows_t, rows_x):
+def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows_t, rows_x):
     """Integrate ``[a, b]`` appending output rows; returns ``(last good x, its time, failure or None)``."""
     lo, hi = math.nextafter(a, math.inf), math.nextafter(b, -math.inf)
     if lo > hi:
@@ -139,7 +141,7 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, rows_t, rows_x):
     def jac(t, y):
         return system.jacobian(min(max(t, lo), hi), y, p)
 
-    options = {"rtol": rtol, "atol": atol}
+    options = {"rtol": rtol, "atol": atol, "max_step": max_step}
     if method in IMPLICIT:
         options["jac"] = jac
     idx = 0
