@@ -182,3 +182,9 @@ def test_load_graph_accepts_str_paths(tmp_path):
     path.write_text(SMALL)
     graph, _ = load_graph(str(path))
     assert graph.name == "small"
+
+
+def test_description_is_kept_on_the_graph():
+    graph, _ = loads_graph("name: x\ndescription: a two-element test\n"
+                           "elements: {a: {type: Se, effort: 1}, r: {type: R, resistance: 1}}\nbonds: [[a, r]]\n")
+    assert graph.description == "a two-element test"

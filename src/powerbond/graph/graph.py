@@ -47,6 +47,7 @@ class BondGraph:
     bonds: list[Bond] = field(default_factory=list)
     parameters: dict[str, Expr] = field(default_factory=dict)
     parameter_lines: dict[str, int] = field(default_factory=dict)
+    description: str = ""
     _index: dict[str, list[Bond]] = field(default_factory=dict, init=False, repr=False, compare=False)
     _index_size: int = field(default=-1, init=False, repr=False, compare=False)
 

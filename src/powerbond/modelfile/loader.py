@@ -30,7 +30,6 @@ class Build:
     graph: BondGraph
     problems: list[Problem] = field(default_factory=list)
     settings: SimulationSettings = field(default_factory=SimulationSettings)
-    description: str | None = None
     #: Elements declared in the file that could not be built (bad type, …): bonds to them are not dangling.
     broken: set[str] = field(default_factory=set)
     #: Sections whose whole node was unusable (or missing): the graph is then not checked, to spare noise.
@@ -87,7 +86,7 @@ def _name(node: Node, build: Build) -> None:
 
 def _description(node: Node, build: Build) -> None:
     if isinstance(node, Scalar) and isinstance(node.value, str):
-        build.description = node.value
+        build.graph.description = node.value
     else:
         build.problem(f"must be text, not {describe(node)}", "section 'description'", node.line)
 
