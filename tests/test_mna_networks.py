@@ -632,39 +632,24 @@ def test_repro_floating_parallel_capacitors():
     np.testing.assert_allclose(linear.eigenvalues(), [-1 / ((ra + rb) * (ca + cb))], rtol=1e-9)
 
 
-def _dependent_with_numeric_loop() -> Circuit:
-    """A complete resistor graph on 6 nodes (ground included: 15 resistors, a 4-unknown numeric loop),
-    L1–L2 in series through node 6 (L2 dependent) and C1 on node 2."""
-    circuit = Circuit(6)
-    values = iter(np.linspace(1.0, 3.0, 15))
-    for a in range(6):
-        for b in range(a + 1, 6):
-            circuit.add("R", a, b, float(next(values)))
-    circuit.add("L", 1, 6, 0.3)
-    circuit.add("L", 6, 0, 0.5)
+def _complete_resistor_graph(nodes: int) -> Circuit:
+    """Resistors between every pair of ``nodes`` nodes (ground included), L1–L2 in series through an
+    extra node (L2 dependent: an inductor cutset) and C1 on node 2."""
+    circuit = Circuit(nodes)
+    pairs = [(a, b) for a in range(nodes) for b in range(a + 1, nodes)]
+    for (a, b), value in zip(pairs, np.linspace(1.0, 3.0, len(pairs))):
+        circuit.add("R", a, b, float(value))
+    circuit.add("L", 1, nodes, 0.3)
+    circuit.add("L", nodes, 0, 0.5)
     circuit.add("C", 2, 0, 0.4)
     return circuit
 
 
-def test_repro_dependent_with_numeric_loop():
-    # eliminate_dependent's steps are put before all other steps, but the independent rates they use
-    # depend on the unknowns of an ImplicitBlock (a loop of > 3 unknowns) that is solved later; the
-    # generated Python rhs raises UnboundLocalError, the C source does not compile (undeclared v16)
-    model, _, _ = check_spectrum(_dependent_with_numeric_loop())
-    assert model.equations().dependent == ("L2",)
-
-
-def test_dependent_with_symbolic_loop():
-    """The same structure with 5 nodes (a 3-unknown loop, solved symbolically) works."""
-    circuit = Circuit(5)
-    values = iter(np.linspace(1.0, 3.0, 10))
-    for a in range(5):
-        for b in range(a + 1, 5):
-            circuit.add("R", a, b, float(next(values)))
-    circuit.add("L", 1, 5, 0.3)
-    circuit.add("L", 5, 0, 0.5)
-    circuit.add("C", 2, 0, 0.4)
-    model, _, _ = check_spectrum(circuit)
+@pytest.mark.parametrize("nodes", [5, 6])
+def test_dependent_storage_next_to_a_resistor_loop(nodes):
+    """5 nodes: a 3-unknown loop, solved symbolically; 6 nodes: a 4-unknown numeric block whose unknowns
+    the dependent L2's rate uses (once a bug: L2's steps came before the block and the C did not compile)."""
+    model, _, _ = check_spectrum(_complete_resistor_graph(nodes))
     assert model.equations().dependent == ("L2",)
 
 
