@@ -11,7 +11,10 @@ Sf, MSf               ``flow``: f(t, …) [flow unit]
 I                     ``inertia`` (f = p / inertia) or ``flow``: f(p, …); ``p0``
 C                     ``compliance`` (e = q / compliance), ``stiffness`` (e = k·q)
                       or ``effort``: e(q, …); ``q0``
-R                     ``resistance`` (e = R·f), ``effort``: e(f, …) or ``flow``: f(e, …)
+R                     ``resistance`` (e = R·f), ``effort``: e(f, …) or ``flow``: f(e, …);
+                      ``friction``: T (ideal Coulomb stick–slip, ±T while slipping, any
+                      |e| <= T while stuck) or ``freewheel``: T (one way: e = T while
+                      f > 0, stuck for any e <= T)
 TF, MTF               ``ratio`` n: e_in = n·e_out, f_out = n·f_in
 GY, MGY               ``ratio`` r: e_in = r·f_out, e_out = r·f_in
 0, 1                  none
@@ -87,7 +90,7 @@ LAWS: dict[Kind, tuple[tuple[str, ...], tuple[str, ...]]] = {
     Kind.MSF: (("flow",), ()),
     Kind.I: (("inertia", "flow"), ("p0",)),
     Kind.C: (("compliance", "stiffness", "effort"), ("q0",)),
-    Kind.R: (("resistance", "effort", "flow"), ()),
+    Kind.R: (("resistance", "effort", "flow", "friction", "freewheel"), ()),
     Kind.TF: (("ratio",), ()),
     Kind.MTF: (("ratio",), ()),
     Kind.GY: (("ratio",), ()),
@@ -112,6 +115,15 @@ VARIABLES: dict[Kind, frozenset[str]] = {
     Kind.ONE: frozenset({"f"}),
     **{kind: frozenset() for kind in (Kind.TF, Kind.MTF, Kind.GY, Kind.MGY)},
 }
+
+
+#: The laws that make an R an ideal stick–slip element (docs/events.md, "Friction").
+FRICTION_LAWS = ("friction", "freewheel")
+
+
+def is_friction(element: "Element") -> bool:
+    """Whether ``element`` is an R with a stick–slip law (its mode changes at events)."""
+    return element.kind is Kind.R and any(law in element.laws for law in FRICTION_LAWS)
 
 
 def parse_kind(text: str) -> Kind:
@@ -186,8 +198,9 @@ def C(name: str, *, compliance=None, stiffness=None, effort=None, q0=None) -> El
     return Element(name, Kind.C, _laws(compliance=compliance, stiffness=stiffness, effort=effort, q0=q0))
 
 
-def R(name: str, *, resistance=None, effort=None, flow=None) -> Element:
-    return Element(name, Kind.R, _laws(resistance=resistance, effort=effort, flow=flow))
+def R(name: str, *, resistance=None, effort=None, flow=None, friction=None, freewheel=None) -> Element:
+    return Element(name, Kind.R, _laws(resistance=resistance, effort=effort, flow=flow, friction=friction,
+                                       freewheel=freewheel))
 
 
 def TF(name: str, ratio, *, modulated: bool = False) -> Element:

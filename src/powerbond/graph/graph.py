@@ -10,9 +10,11 @@ import re
 from dataclasses import dataclass, field
 
 from powerbond.errors import ModelError, Problem
-from powerbond.expr import Expr
+from powerbond.expr import Expr, check_calls
 
-from .elements import LOCAL_NAMES, VARIABLES, Element, Kind, as_expr
+from .elements import LOCAL_NAMES, VARIABLES, Element, Kind, as_expr, is_friction
+from .signals import Discrete, Event, Signal
+from .tables import Table
 
 NAME_PATTERN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 RESERVED = frozenset({"t", "pi", "e", "f", "p", "q"})
@@ -48,6 +50,13 @@ class BondGraph:
     parameters: dict[str, Expr] = field(default_factory=dict)
     parameter_lines: dict[str, int] = field(default_factory=dict)
     description: str = ""
+    #: Tables called as functions in expressions: ``name(u)`` / ``name(u, w)``.
+    tables: dict[str, Table] = field(default_factory=dict)
+    #: Inputs: 1-D tables over time, used as plain names (``v_ref`` means its value at ``t``).
+    inputs: dict[str, Table] = field(default_factory=dict)
+    signals: dict[str, Signal] = field(default_factory=dict)
+    discrete: dict[str, Discrete] = field(default_factory=dict)
+    events: dict[str, Event] = field(default_factory=dict)
     _index: dict[str, list[Bond]] = field(default_factory=dict, init=False, repr=False, compare=False)
     _index_size: int = field(default=-1, init=False, repr=False, compare=False)
 
@@ -79,6 +88,37 @@ class BondGraph:
         self.parameters[name] = as_expr(value)
         if line is not None:
             self.parameter_lines[name] = line
+
+    def add_table(self, table: Table) -> Table:
+        self.tables[table.name] = table
+        return table
+
+    def add_input(self, table: Table) -> Table:
+        """An input: a 1-D table over time ``t`` [s], used by its name."""
+        self.inputs[table.name] = table
+        return table
+
+    def add_signal(self, signal: Signal) -> Signal:
+        self.signals[signal.name] = signal
+        return signal
+
+    def add_discrete(self, variable: Discrete) -> Discrete:
+        self.discrete[variable.name] = variable
+        return variable
+
+    def add_event(self, event: Event) -> Event:
+        self.events[event.name] = event
+        return event
+
+    def table_arities(self) -> dict[str, int]:
+        """Each table's name and its number of arguments (for :func:`powerbond.expr.check_calls`)."""
+        return {name: table.dims for name, table in self.tables.items()}
+
+    def state_targets(self) -> set[str]:
+        """Names an event may assign: discrete variables, signal states, ``NAME.p`` / ``NAME.q``."""
+        targets = set(self.discrete) | {name for name, s in self.signals.items() if s.state}
+        targets |= {f"{n}.{'p' if e.kind is Kind.I else 'q'}" for n, e in self.elements.items() if e.kind.is_storage}
+        return targets
 
     # -- queries ------------------------------------------------------------------------
     def bonds_of(self, name: str) -> list[Bond]:
@@ -120,6 +160,8 @@ class BondGraph:
         found += self._bond_problems()
         found += self._port_problems()
         found += self._name_problems()
+        found += self._namespace_problems()
+        found += self._signal_problems()
         return found
 
     def check(self) -> None:
@@ -166,10 +208,12 @@ class BondGraph:
                                          self.parameter_lines.get(name)))
                 elif used not in self.parameters:
                     found.append(Problem(f"unknown name '{used}'", f"parameter '{name}'", self.parameter_lines.get(name)))
+        arities = self.table_arities()
         for element in self.elements.values():
             local = LOCAL_NAMES.get(element.kind, frozenset())
             for law_name, expr in element.laws.items():
                 where = f"element '{element.name}', {law_name}"
+                found += [Problem(message, where, element.line) for message in check_calls(expr, arities)]
                 constant = law_name in ("p0", "q0")
                 for used in sorted(expr.names()):
                     problem = self._name_problem(used, local=frozenset() if constant else local, constant=constant)
@@ -177,9 +221,67 @@ class BondGraph:
                         found.append(Problem(problem, where, element.line))
         return found
 
+    def _namespace_problems(self) -> list[Problem]:
+        """Tables, inputs, signals and discrete variables: valid names, each used once in the model."""
+        found = []
+        owners: dict[str, str] = {**{n: "parameter" for n in self.parameters}, **{n: "element" for n in self.elements}}
+        for what, items in (("table", self.tables), ("input", self.inputs), ("signal", self.signals),
+                            ("discrete variable", self.discrete)):
+            for name, item in items.items():
+                where = f"{what} '{name}'"
+                if not NAME_PATTERN.match(name) or name in RESERVED:
+                    found.append(Problem("not a valid name (letters, digits, '_'; t, pi, e, f, p, q are reserved)",
+                                         where, item.line))
+                elif name in owners:
+                    found.append(Problem(f"the name is also a {owners[name]}'s", where, item.line))
+                owners.setdefault(name, what)
+        for name, table in {**self.tables, **self.inputs}.items():
+            what = "input" if name in self.inputs else "table"
+            found += [Problem(message, f"{what} '{name}'" + (f" ({table.source})" if table.source else ""), table.line)
+                      for message in table.problems()]
+        for name, table in self.inputs.items():
+            if table.dims != 1:
+                found.append(Problem("an input is one column over time", f"input '{name}'", table.line))
+        return found
+
+    def _signal_problems(self) -> list[Problem]:
+        """Names and calls in signals, discrete initial values and events; event targets."""
+        found = []
+        arities = self.table_arities()
+
+        def check(expr, where, line, *, constant=False):
+            found.extend(Problem(message, where, line) for message in check_calls(expr, arities))
+            for used in sorted(expr.names()):
+                problem = self._name_problem(used, local=frozenset(), constant=constant)
+                if problem:
+                    found.append(Problem(problem, where, line))
+
+        for name, sig in self.signals.items():
+            check(sig.expr, f"signal '{name}'" + (", der" if sig.state else ""), sig.line)
+            if sig.initial is not None:
+                check(sig.initial, f"signal '{name}', initial", sig.line, constant=True)
+        for name, variable in self.discrete.items():
+            check(variable.initial, f"discrete variable '{name}'", variable.line, constant=True)
+        targets = self.state_targets()
+        for name, event in self.events.items():
+            where = f"event '{name}'"
+            found += [Problem(message, where, event.line) for message in event.problems()]
+            check(event.condition, f"{where}, when", event.line)
+            if event.guard is not None:
+                check(event.guard, f"{where}, if", event.line)
+            for target, expr in event.assignments:
+                if target not in targets:
+                    shown = ", ".join(sorted(targets)) or "none: declare a discrete variable"
+                    found.append(Problem(f"'{target}' cannot be assigned (discrete variables and states: {shown})",
+                                         f"{where}, do", event.line))
+                check(expr, f"{where}, do {target}", event.line)
+        return found
+
     def _name_problem(self, used: str, *, local: frozenset[str], constant: bool) -> str | None:
         if used in self.parameters or used in local:
             return None
+        if used in self.signals or used in self.discrete or used in self.inputs:
+            return f"an initial value or constant cannot depend on '{used}'" if constant else None
         if used == "t":
             return "an initial state cannot depend on t" if constant else None
         if "." in used:
@@ -189,7 +291,7 @@ class BondGraph:
             if owner not in self.elements:
                 return f"'{owner}' in '{used}' is not an element"
             kind = self.elements[owner].kind
-            allowed = VARIABLES[kind]
+            allowed = VARIABLES[kind] | ({"stuck", "hold", "direction"} if is_friction(self.elements[owner]) else set())
             if variable not in allowed:
                 shown = ", ".join(f"{owner}.{v}" for v in sorted(allowed)) or "none"
                 return f"'{used}' is not a variable of a {kind.value} (available: {shown})"
@@ -203,6 +305,12 @@ class BondGraph:
             "elements": [[e.name, e.kind.value, sorted((k, str(v)) for k, v in e.laws.items())] for e in self.elements.values()],
             "bonds": [[b.tail, b.head] for b in self.bonds],
             "parameters": list(self.parameters),
+            "tables": [[name, table.dims] for name, table in self.tables.items()],
+            "inputs": list(self.inputs),
+            "signals": [[s.name, str(s.expr), s.state] for s in self.signals.values()],
+            "discrete": list(self.discrete),
+            "events": [[e.name, str(e.condition), e.direction, str(e.guard), [[k, str(v)] for k, v in e.assignments]]
+                       for e in self.events.values()],
         }
 
 

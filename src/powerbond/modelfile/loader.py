@@ -170,15 +170,30 @@ def _simulation(node: Node, build: Build) -> None:
     build.problems += problems
 
 
+def _sections() -> dict[str, Section]:
+    from .signal_sections import (discrete_section, events_section, inputs_section, signals_section,
+                                  tables_section)
+    from .submodel_sections import ports_section, submodels_section
+
+    return {
+        "name": _name,
+        "description": _description,
+        "parameters": _parameters,
+        "tables": tables_section,
+        "inputs": inputs_section,
+        "signals": signals_section,
+        "discrete": discrete_section,
+        "elements": _elements,
+        "submodels": submodels_section,
+        "bonds": _bonds,
+        "ports": ports_section,
+        "events": events_section,
+        "simulation": _simulation,
+    }
+
+
 #: Top-level sections, in the order they are read: name → handler.
-SECTIONS: dict[str, Section] = {
-    "name": _name,
-    "description": _description,
-    "parameters": _parameters,
-    "elements": _elements,
-    "bonds": _bonds,
-    "simulation": _simulation,
-}
+SECTIONS: dict[str, Section] = _sections()
 #: Sections a model file must have.
 REQUIRED = ("elements", "bonds")
 
