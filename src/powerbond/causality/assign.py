@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from powerbond.errors import ModelError, Problem
-from powerbond.graph import Bond, BondGraph, Kind
+from powerbond.graph import Bond, BondGraph, Kind, is_friction
 
 
 @dataclass(frozen=True)
@@ -164,9 +164,9 @@ def assign_causality(graph: BondGraph, *, flipped: frozenset[str] = frozenset(),
     state = _Assignment(graph)
     try:
         for name, element in graph.elements.items():
-            if element.kind.is_source:
+            if element.kind.is_source or is_friction(element):  # friction: effort out, like a source
                 bond = graph.one_port_bond(name)
-                setter = name if element.kind.is_effort_source else bond.other(name)
+                setter = bond.other(name) if element.kind.is_flow_source else name
                 state.set(bond, setter, name)
     except _Conflict as conflict:
         raise _conflict_error(graph, conflict) from None
@@ -186,7 +186,7 @@ def _decisions(graph: BondGraph, flipped: frozenset[str]) -> list[tuple[Bond, tu
             integral = bond.other(name) if element.kind is Kind.I else name
             dependent = name if element.kind is Kind.I else bond.other(name)
             storage.append((bond, (dependent, integral) if name in flipped else (integral, dependent), name))
-        elif element.kind is Kind.R:
+        elif element.kind is Kind.R and not is_friction(element):
             bond = graph.one_port_bond(name)
             effort_out, flow_out = name, bond.other(name)
             preferred = (flow_out, effort_out) if "flow" in element.laws else (effort_out, flow_out)
@@ -329,6 +329,8 @@ def _describe(graph: BondGraph, effort_from: dict[int, str]) -> tuple[dict[str, 
             sets_effort = effort_from[graph.one_port_bond(name).index] == name
             if kind.is_source:
                 described[name] = "effort source" if kind.is_effort_source else "flow source"
+            elif is_friction(element):
+                described[name] = "effort out (stick-slip friction)"
             elif kind is Kind.R:
                 described[name] = "effort out (flow in)" if sets_effort else "flow out (effort in)"
             else:

@@ -5,6 +5,9 @@ int pb_rhs(double t, const double *x, const double *p, double *dx, double *work)
 int pb_outputs(double t, const double *x, const double *p, double *y, double *work);
 int pb_jacobian(double t, const double *x, const double *p, double *J, double *work);
 int pb_breakpoints(const double *p, double *out);
+int pb_events(double t, const double *x, const double *p, double *g, double *work);
+int pb_event_apply(int k, double t, double *x, double *p, double *work);
 int pb_integrate(int method, int n_stops, const double *stops, const int *is_output, double dt_max, double *x,
-                 const double *p, double *work, double *out_x, double *out_y, double *fail_t, int *n_written);
+                 double *p, double *work, double *out_x, double *out_y, double *fail_t, int *n_written,
+                 double *log_t, int *log_k, int log_cap, int *n_log);
 """

@@ -103,6 +103,9 @@ def _metadata(program, layout, *, backend: str, artifact: str, source_hash: str,
         "parameter_names": names(program.parameter_names, len(program.parameters), "p"),
         "block_labels": [b.block.label or f"block {b.index}" for b in layout.blocks],
         "exact_jacobian": exact,
+        "event_names": [e.name for e in program.events],
+        "event_directions": [2 if e.initial else e.direction for e in program.events],
+        "discrete_names": list(program.discrete_names),
     }
 
 

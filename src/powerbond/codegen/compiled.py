@@ -17,9 +17,13 @@ import numpy as np
 from powerbond.errors import SimulationError
 
 #: Bumped whenever the generated ABI or the cache layout changes (stale cache entries are ignored).
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 FIXED_METHODS = {"rk4": 0, "euler-si": 1}
-ERR_NONFINITE, ERR_SINGULAR, ERR_NOMEM, ERR_METHOD = -1, -2, -3, -4
+ERR_NONFINITE, ERR_SINGULAR, ERR_NOMEM, ERR_METHOD, ERR_ZENO = -1, -2, -3, -4, -5
+#: ``event_directions`` entry of an event applied once at the start.
+INITIAL = 2
+#: Event firings kept in a fixed-step run's log (later ones are counted, not kept).
+LOG_CAPACITY = 100_000
 
 
 @dataclass
@@ -36,6 +40,12 @@ class FixedStepRun:
     message: str
     fail_time: float | None
     fail_state: np.ndarray | None
+    #: The events that fired: times and indices (at most LOG_CAPACITY), and how many fired in all.
+    event_times: np.ndarray | None = None
+    event_indices: np.ndarray | None = None
+    n_events: int = 0
+    #: The run-time parameter vector at the end (discrete variables as the events left them).
+    final_parameters: np.ndarray | None = None
 
 
 class CompiledSystem:
@@ -54,6 +64,9 @@ class CompiledSystem:
         self.exact_jacobian: bool = bool(meta["exact_jacobian"])
         self.block_labels: tuple[str, ...] = tuple(meta["block_labels"])
         self.n_breakpoints: int = int(meta["n_breakpoints"])
+        self.event_names: tuple[str, ...] = tuple(meta["event_names"])
+        self.event_directions: tuple[int, ...] = tuple(int(d) for d in meta["event_directions"])
+        self.discrete_names: tuple[str, ...] = tuple(meta["discrete_names"])
         self._work = np.zeros(max(int(meta["n_work"]), 1))
 
     def __repr__(self) -> str:
@@ -65,6 +78,13 @@ class CompiledSystem:
         a = np.ascontiguousarray(v, dtype=np.float64).reshape(-1)
         if a.shape[0] != n:
             raise ValueError(f"{what} has {a.shape[0]} entries, the system expects {n}")
+        return a
+
+    def _params(self, p) -> np.ndarray:
+        """The run-time parameter vector: the named parameters, then the tables' data."""
+        a = np.ascontiguousarray(p, dtype=np.float64).reshape(-1)
+        if a.shape[0] < self.n_parameters:
+            raise ValueError(f"p has {a.shape[0]} entries, the system expects at least {self.n_parameters}")
         return a
 
     def reset_work(self) -> None:
@@ -81,7 +101,8 @@ class CompiledSystem:
         return {ERR_NONFINITE: "the state became non-finite (or |x| >= 1e150): the solution blew up",
                 ERR_SINGULAR: "the matrix I - h J of the semi-implicit Euler step is singular",
                 ERR_NOMEM: "out of memory",
-                ERR_METHOD: "unknown integration method"}.get(status, f"failure code {status}")
+                ERR_METHOD: "unknown integration method",
+                ERR_ZENO: "events kept firing without time advancing (chattering)"}.get(status, f"failure code {status}")
 
     def _check(self, status: int, t: float) -> None:
         if status:
@@ -91,29 +112,40 @@ class CompiledSystem:
     def rhs(self, t: float, x, p) -> np.ndarray:
         """``dx/dt = f(t, x, p)``; raises ``SimulationError`` if an implicit block fails."""
         dx = np.empty(self.n_states)
-        x, p = self._vec(x, self.n_states, "x"), self._vec(p, self.n_parameters, "p")
+        x, p = self._vec(x, self.n_states, "x"), self._params(p)
         self._check(self._impl.rhs(float(t), x, p, dx, self._work), t)
         return dx
 
     def outputs(self, t: float, x, p) -> np.ndarray:
         """The output signals ``y(t, x, p)``."""
         y = np.empty(self.n_outputs)
-        x, p = self._vec(x, self.n_states, "x"), self._vec(p, self.n_parameters, "p")
+        x, p = self._vec(x, self.n_states, "x"), self._params(p)
         self._check(self._impl.outputs(float(t), x, p, y, self._work), t)
         return y
 
     def jacobian(self, t: float, x, p) -> np.ndarray:
         """``J[i, j] = d f_i / d x_j`` (exact if ``exact_jacobian`` else central differences)."""
         J = np.empty(self.n_states * self.n_states)
-        x, p = self._vec(x, self.n_states, "x"), self._vec(p, self.n_parameters, "p")
+        x, p = self._vec(x, self.n_states, "x"), self._params(p)
         self._check(self._impl.jacobian(float(t), x, p, J, self._work), t)
         return J.reshape(self.n_states, self.n_states)
 
     def breakpoints(self, p) -> np.ndarray:
         """The breakpoint times for parameters ``p``, sorted (duplicates kept)."""
         out = np.empty(max(self.n_breakpoints, 1))
-        n = self._impl.breakpoints(self._vec(p, self.n_parameters, "p"), out)
+        n = self._impl.breakpoints(self._params(p), out)
         return np.sort(out[:n])
+
+    def events(self, t: float, x, p) -> tuple[np.ndarray, np.ndarray]:
+        """Every event's condition and whether its guard holds, at ``(t, x)``."""
+        n = len(self.event_names)
+        g = np.empty(2 * max(n, 1))
+        self._check(self._impl.events(float(t), self._vec(x, self.n_states, "x"), self._params(p), g, self._work), t)
+        return g[:n], g[max(n, 1):max(n, 1) + n] != 0.0
+
+    def apply_event(self, k: int, t: float, x: np.ndarray, p: np.ndarray) -> None:
+        """Event ``k``'s assignments, in place on ``x`` and the discrete entries of ``p`` (float64 arrays)."""
+        self._check(self._impl.event_apply(int(k), float(t), x, p, self._work), t)
 
     def integrate_fixed(self, method: str, stops, is_output, x0, p, dt: float) -> FixedStepRun:
         """Fixed-step run over the sorted ``stops`` (``ceil(len/dt)`` equal steps between two stops).
@@ -134,14 +166,20 @@ class CompiledSystem:
             raise ValueError("stops must be sorted")
         n_rows = int(np.count_nonzero(flags))
         x = self._vec(x0, self.n_states, "x0").copy()
-        p = self._vec(p, self.n_parameters, "p")
+        p = self._params(p).copy()
         out_x = np.empty((n_rows, self.n_states))
         out_y = np.empty((n_rows, self.n_outputs))
-        status, n_written, fail_t = self._impl.integrate(code, stops, flags, float(dt), x, p, self._work, out_x, out_y)
+        capacity = LOG_CAPACITY if self.event_names else 1
+        log_t, log_k = np.empty(capacity), np.empty(capacity, dtype=np.int32)
+        status, n_written, fail_t, n_log = self._impl.integrate(code, stops, flags, float(dt), x, p, self._work,
+                                                                out_x, out_y, log_t, log_k)
         ok = status == 0
+        kept = min(n_log, capacity)
         return FixedStepRun(out_x=out_x, out_y=out_y, n_written=int(n_written), status=int(status),
                             message="ok" if ok else self.status_message(status),
-                            fail_time=None if ok else float(fail_t), fail_state=None if ok else x)
+                            fail_time=None if ok else float(fail_t), fail_state=None if ok else x,
+                            event_times=log_t[:kept].copy(), event_indices=log_k[:kept].astype(int),
+                            n_events=int(n_log), final_parameters=p)
 
 
 class _CLibrary:
@@ -172,14 +210,22 @@ class _CLibrary:
     def breakpoints(self, p, out):
         return self._lib.pb_breakpoints(self._d(p), self._d(out))
 
-    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y):
+    def events(self, t, x, p, g, work):
+        return self._lib.pb_events(t, self._d(x), self._d(p), self._d(g), self._d(work))
+
+    def event_apply(self, k, t, x, p, work):
+        return self._lib.pb_event_apply(k, t, self._d(x), self._d(p), self._d(work))
+
+    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y, log_t, log_k):
         ffi = self._ffi
         fail_t = ffi.new("double *")
         n_written = ffi.new("int *")
+        n_log = ffi.new("int *")
         status = self._lib.pb_integrate(code, len(stops), self._d(stops), ffi.from_buffer("int[]", flags), dt,
                                         self._d(x), self._d(p), self._d(work), self._d(out_x), self._d(out_y),
-                                        fail_t, n_written)
-        return status, n_written[0], fail_t[0]
+                                        fail_t, n_written, self._d(log_t), ffi.from_buffer("int[]", log_k),
+                                        len(log_t), n_log)
+        return status, n_written[0], fail_t[0], n_log[0]
 
 
 def load_system(meta: dict, artifact: Path) -> CompiledSystem:

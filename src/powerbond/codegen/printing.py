@@ -70,3 +70,26 @@ class MappedNames:
         return self.literal(float("nan"))
 
     _print_ComplexInfinity = _print_NaN
+
+    # -- tables: runtime calls on the data in the parameter vector (equations/lookup.py) ----------
+    def _table(self, function: str, expr) -> str:
+        *arguments, offset = expr.args
+        return f"{function}(p, {self._print(offset)}, {', '.join(self._print(a) for a in arguments)})"
+
+    def _print_Lookup1(self, expr):
+        return self._table("pb_lookup1", expr)
+
+    def _print_Slope1(self, expr):
+        return self._table("pb_slope1", expr)
+
+    def _print_Lookup2(self, expr):
+        return self._table("pb_lookup2", expr)
+
+    def _print_Lookup2DU(self, expr):
+        return self._table("pb_lookup2_du", expr)
+
+    def _print_Lookup2DW(self, expr):
+        return self._table("pb_lookup2_dw", expr)
+
+    def _print_Lookup2DUW(self, expr):
+        return self._table("pb_lookup2_duw", expr)

@@ -1,19 +1,23 @@
 /* powerbond C runtime: pasted into every generated translation unit after the PB_* size macros and
  * the prototypes of the generated pb_*_impl functions (so gcc can inline them into the loops).
  *
- * Contents: scalar helpers (pb_sign, pb_mod), a dense LU with partial pivoting, the damped Newton
- * solver used by implicit blocks, and the fixed-step integrators (classic RK4 and the linearly
- * implicit Euler x+ = x + h (I - h J)^-1 f(x)). No global mutable state: everything lives on the
- * stack, in malloc'd scratch freed before return, or in the caller's work buffer.
+ * Contents: scalar helpers (pb_sign, pb_mod), table lookups, a dense LU with partial pivoting, the
+ * damped Newton solver used by implicit blocks, and the fixed-step integrators (classic RK4 and the
+ * linearly implicit Euler x+ = x + h (I - h J)^-1 f(x)) with event location. No global mutable
+ * state: everything lives on the stack, in malloc'd scratch freed before return, or in the caller's
+ * work buffer; discrete variables live in the caller's parameter vector, which events change.
  *
  * Status codes: 0 ok; k > 0 implicit block k-1 did not converge; PB_ERR_NONFINITE the state became
  * non-finite or |x| >= 1e150; PB_ERR_SINGULAR (I - hJ) singular; PB_ERR_NOMEM malloc failed;
- * PB_ERR_METHOD unknown method.
+ * PB_ERR_METHOD unknown method; PB_ERR_ZENO events kept firing without time advancing.
  */
 #define PB_ERR_NONFINITE (-1)
 #define PB_ERR_SINGULAR (-2)
 #define PB_ERR_NOMEM (-3)
 #define PB_ERR_METHOD (-4)
+#define PB_ERR_ZENO (-5)
+#define PB_ZENO_LIMIT 100
+#define PB_EVENT_INITIAL 2
 #define PB_STATE_LIMIT 1e150
 #define PB_NEWTON_MAXIT 50
 #define PB_NEWTON_RTOL 1e-12
@@ -31,6 +35,56 @@ static inline double pb_mod(double a, double b) {
 static inline double pb_heaviside(double v, double half) { return v > 0.0 ? 1.0 : (v < 0.0 ? 0.0 : half); }
 
 static inline double pb_clamp(double t, double lo, double hi) { return t < lo ? lo : (t > hi ? hi : t); }
+
+/* ---- tables (data at p[off], see equations/lookup.py) -------------------------------------------
+ * 1-D: n, x[n], v[n]; 2-D: nx, ny, x[nx], y[ny], v[nx*ny] row-major. Linear, clamped at the ends:
+ * the slopes are those of the cell, 0 outside the axis. */
+static inline int pb_cell(const double *axis, int n, double u, double *s, int *inside) {
+    *inside = 1;
+    if (u != u) { *s = u; return 0; }
+    if (u <= axis[0]) { *s = 0.0; *inside = u == axis[0]; return 0; }
+    if (u >= axis[n - 1]) { *s = 1.0; *inside = 0; return n - 2; }
+    int lo = 0, hi = n - 1;
+    while (hi - lo > 1) { int mid = (lo + hi) / 2; if (axis[mid] <= u) lo = mid; else hi = mid; }
+    *s = (u - axis[lo]) / (axis[lo + 1] - axis[lo]);
+    return lo;
+}
+
+static double pb_lookup1(const double *p, double off, double u) {
+    const int n = (int)p[(int)off];
+    const double *x = p + (int)off + 1, *v = x + n;
+    double s; int in;
+    int i = pb_cell(x, n, u, &s, &in);
+    return v[i] + s * (v[i + 1] - v[i]);
+}
+
+static double pb_slope1(const double *p, double off, double u) {
+    const int n = (int)p[(int)off];
+    const double *x = p + (int)off + 1, *v = x + n;
+    double s; int in;
+    int i = pb_cell(x, n, u, &s, &in);
+    return in ? (v[i + 1] - v[i]) / (x[i + 1] - x[i]) : 0.0;
+}
+
+/* 2-D: the corner values of the cell of (u, w), its fractions and sizes; which = 0 value, 1 d/du, 2 d/dw, 3 d2/dudw */
+static double pb_table2(const double *p, double off, double u, double w, int which) {
+    const int o = (int)off, nx = (int)p[o], ny = (int)p[o + 1];
+    const double *x = p + o + 2, *y = x + nx, *v = y + ny;
+    double s, r; int in_u, in_w;
+    int i = pb_cell(x, nx, u, &s, &in_u), j = pb_cell(y, ny, w, &r, &in_w);
+    double v00 = v[i * ny + j], v01 = v[i * ny + j + 1], v10 = v[(i + 1) * ny + j], v11 = v[(i + 1) * ny + j + 1];
+    double dx = x[i + 1] - x[i], dy = y[j + 1] - y[j];
+    switch (which) {
+    case 0: return (1.0 - s) * ((1.0 - r) * v00 + r * v01) + s * ((1.0 - r) * v10 + r * v11);
+    case 1: return in_u ? ((1.0 - r) * (v10 - v00) + r * (v11 - v01)) / dx : 0.0;
+    case 2: return in_w ? ((1.0 - s) * (v01 - v00) + s * (v11 - v10)) / dy : 0.0;
+    default: return in_u && in_w ? (v11 - v10 - v01 + v00) / (dx * dy) : 0.0;
+    }
+}
+static double pb_lookup2(const double *p, double off, double u, double w) { return pb_table2(p, off, u, w, 0); }
+static double pb_lookup2_du(const double *p, double off, double u, double w) { return pb_table2(p, off, u, w, 1); }
+static double pb_lookup2_dw(const double *p, double off, double u, double w) { return pb_table2(p, off, u, w, 2); }
+static double pb_lookup2_duw(const double *p, double off, double u, double w) { return pb_table2(p, off, u, w, 3); }
 
 /* In-place LU of the row-major n x n matrix A with partial pivoting (piv[k] = row swapped with k).
  * A pivot with |pivot| <= reg is replaced by +-reg (reg > 0: tiny regularisation); with reg == 0
@@ -233,12 +287,112 @@ static int pb_write_row(int k, double t, const double *x, const double *p, doubl
     return rc;
 }
 
+/* ---- events ------------------------------------------------------------------------------------
+ * g[k] is event k's condition, g[PB_NEA + k] its guard (non-zero: holds). Event k fires when its
+ * condition crosses zero in pb_event_direction[k] (+1 from < 0 to >= 0, -1 from > 0 to <= 0, 0
+ * either) within a step while its guard holds at the step's start and at the crossing. The crossing
+ * is located by regula falsi (Illinois) on the time, each trial point a fresh step of the same
+ * method from the step's start; the step then ends at the bracket's far side (the condition has
+ * crossed), the events fire in declaration order, and the step goes on from there. */
+typedef struct { double *t; int *k; int cap; int n; } pb_log;
+
+static int pb_crossed(int direction, double ga, double gb) {
+    if (direction == 1) return ga < 0.0 && gb >= 0.0;
+    if (direction == -1) return ga > 0.0 && gb <= 0.0;
+    if (direction == 0) return (ga < 0.0 && gb >= 0.0) || (ga > 0.0 && gb <= 0.0);
+    return 0;
+}
+
+static int pb_armed(int k, const double *ga, const double *gb) {
+    return pb_event_direction[k] != PB_EVENT_INITIAL && ga[PB_NEA + k] != 0.0 && pb_crossed(pb_event_direction[k], ga[k], gb[k]);
+}
+
+/* The crossing time of event k in (a, hi]: the far side of a bracket of width <= 1e-13 max(1, |t|). */
+static int pb_locate(int method, int k, double a, const double *xa, double glo, double hi, double ghi, double *p,
+                     double *work, double *s, int *piv, double *xt, double *gt, double *t_hit) {
+    double lo = a;
+    int side = 0, rc, direction = pb_event_direction[k];
+    for (int it = 0; it < 200 && hi - lo > 1e-13 * fmax(1.0, fabs(hi)); ++it) {
+        double tm = hi - ghi * (hi - lo) / (ghi - glo);
+        if (!(tm > lo && tm < hi)) tm = 0.5 * (lo + hi);
+        for (int i = 0; i < PB_NX; ++i) xt[i] = xa[i];
+        if ((rc = pb_step(method, a, tm, xt, p, work, s, piv))) return rc;
+        if ((rc = pb_events_impl(tm, xt, p, gt, work))) return rc;
+        double gm = gt[k];
+        if (pb_crossed(direction, glo, gm)) { hi = tm; ghi = gm; if (side == -1) glo *= 0.5; side = -1; }
+        else { lo = tm; glo = gm; if (side == 1) ghi *= 0.5; side = 1; }
+    }
+    *t_hit = hi;
+    return 0;
+}
+
+/* Advance x from ta to tb, handling the events inside; g holds the event functions at (ta, x). */
+static int pb_advance(int method, double ta, double tb, double *x, double *p, double *work, double *s, int *piv,
+                      double *g, pb_log *log) {
+    if (PB_NEVENT == 0) return pb_step(method, ta, tb, x, p, work, s, piv);
+    double xa[PB_NXA], xt[PB_NXA], gb[2 * PB_NEA], gt[2 * PB_NEA];
+    int fired[PB_NEA], rc, stalled = 0;
+    double a = ta;
+    while (a < tb) {
+        for (int i = 0; i < PB_NX; ++i) xa[i] = x[i];
+        if ((rc = pb_step(method, a, tb, x, p, work, s, piv))) return rc;
+        if ((rc = pb_events_impl(tb, x, p, gb, work))) return rc;
+        double t_hit = tb;
+        for (int k = 0; k < PB_NEVENT; ++k) {
+            if (!pb_armed(k, g, gb)) continue;
+            double tk;
+            if ((rc = pb_locate(method, k, a, xa, g[k], tb, gb[k], p, work, s, piv, xt, gt, &tk))) return rc;
+            if (tk < t_hit) t_hit = tk;
+        }
+        if (t_hit < tb) {  /* an event before tb: step again, to the crossing */
+            for (int i = 0; i < PB_NX; ++i) x[i] = xa[i];
+            if ((rc = pb_step(method, a, t_hit, x, p, work, s, piv))) return rc;
+            if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
+        }
+        int n_fired = 0;
+        for (int k = 0; k < PB_NEVENT; ++k)
+            if (pb_armed(k, g, gb) && gb[PB_NEA + k] != 0.0) fired[n_fired++] = k;
+        for (int j = 0; j < n_fired; ++j) {
+            if ((rc = pb_event_apply_impl(fired[j], t_hit, x, p, work))) return rc;
+            if (!pb_finite_state(x)) return PB_ERR_NONFINITE;
+            if (log->n < log->cap) { log->t[log->n] = t_hit; log->k[log->n] = fired[j]; }
+            log->n++;
+        }
+        if (n_fired) {
+            if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
+            stalled = t_hit > a ? 0 : stalled + 1;
+            if (stalled > PB_ZENO_LIMIT) return PB_ERR_ZENO;
+        }
+        for (int k = 0; k < 2 * PB_NEA; ++k) g[k] = gb[k];
+        a = t_hit;
+    }
+    return 0;
+}
+
+/* The initial events, in order, at t0; then the event functions there. */
+static int pb_start_events(double t0, double *x, double *p, double *work, double *g, pb_log *log) {
+    int rc;
+    for (int k = 0; k < PB_NEVENT; ++k) {
+        if (pb_event_direction[k] != PB_EVENT_INITIAL) continue;
+        if ((rc = pb_event_apply_impl(k, t0, x, p, work))) return rc;
+        if (log->n < log->cap) { log->t[log->n] = t0; log->k[log->n] = k; }
+        log->n++;
+    }
+    return PB_NEVENT ? pb_events_impl(t0, x, p, g, work) : 0;
+}
+
 /* Whole fixed-step run: between consecutive stops ceil(len/dt_max) equal steps; rows at stops
- * flagged is_output. On failure: returns the code, *fail_t = time of the last good state left in x. */
+ * flagged is_output. Events change x and the discrete entries of p (the caller's copy) and are
+ * logged (time, index) up to log_cap entries; *n_log counts them all. On failure: returns the code,
+ * *fail_t = time of the last good state left in x. */
 int pb_integrate(int method, int n_stops, const double *stops, const int *is_output, double dt_max, double *x,
-                 const double *p, double *work, double *out_x, double *out_y, double *fail_t, int *n_written) {
+                 double *p, double *work, double *out_x, double *out_y, double *fail_t, int *n_written,
+                 double *log_t, int *log_k, int log_cap, int *n_log) {
     int k = 0, rc = 0;
+    double g[2 * PB_NEA];
+    pb_log log = {log_t, log_k, log_cap, 0};
     *n_written = 0;
+    *n_log = 0;
     *fail_t = n_stops > 0 ? stops[0] : 0.0;
     if (n_stops <= 0) return 0;
     if (method != 0 && method != 1) return PB_ERR_METHOD;
@@ -246,6 +400,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
     int *piv = (int *)malloc(sizeof(int) * (size_t)(PB_NX + 1));
     if (!s || !piv) { free(s); free(piv); return PB_ERR_NOMEM; }
     if (!pb_finite_state(x)) { rc = PB_ERR_NONFINITE; goto done; }
+    if ((rc = pb_start_events(stops[0], x, p, work, g, &log))) goto done;
     if (is_output[0]) {
         if ((rc = pb_write_row(k, stops[0], x, p, work, out_x, out_y))) goto done;
         *n_written = ++k;
@@ -258,7 +413,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
             for (long i = 0; i < n; ++i) {
                 double a = ta + len * ((double)i / (double)n);
                 double b = (i + 1 == n) ? tb : ta + len * ((double)(i + 1) / (double)n);
-                if ((rc = pb_step(method, a, b, x, p, work, s, piv))) { *fail_t = a; goto done; }
+                if ((rc = pb_advance(method, a, b, x, p, work, s, piv, g, &log))) { *fail_t = a; goto done; }
             }
         }
         *fail_t = tb;
@@ -268,6 +423,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
         }
     }
 done:
+    *n_log = log.n;
     free(s);
     free(piv);
     return rc;

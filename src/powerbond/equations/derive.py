@@ -9,8 +9,13 @@ Every bond variable is assigned exactly once, at the end that outputs it (docs/c
 * 0-junction: e_i = e_strong, f_strong = −s_strong Σ_{i≠strong} s_i f_i  (s = +1 for a bond into it)
 * 1-junction: f_i = f_strong, e_strong = −s_strong Σ_{i≠strong} s_i e_i
 
+* friction R (stick–slip): e = hold if stuck, else the capacity in the slip direction, where
+  hold keeps the slip's rate zero (``friction.py``);
+* signals: ``name = expr``; signal states: d name/dt = expr.
+
 Algebraic loops (cycles among the assignments) are torn and solved (``loops.py``); storage
-elements in derivative causality are eliminated (``dependent.py``).
+elements in derivative causality are eliminated (``dependent.py``). Discrete variables and the
+tables' data offsets are run-time parameters (events change the former).
 """
 
 from __future__ import annotations
@@ -22,9 +27,10 @@ import sympy
 from powerbond.causality import Causality
 from powerbond.errors import ModelError, Problem
 from powerbond.expr import to_sympy
-from powerbond.graph import BondGraph, Kind
+from powerbond.graph import BondGraph, Kind, is_friction
 
 from .laws import invert
+from .lookup import Lookup1, Lookup2, input_offset_name, table_offset_name
 
 
 @dataclass(frozen=True)
@@ -58,6 +64,23 @@ class Storage:
     port: sympy.Symbol | None = None
 
 
+@dataclass(frozen=True)
+class Friction:
+    """A stick–slip R: its port flow (the slip), the effort while slipping forward (f > 0) and
+    backward, and its symbols: ``hold`` (the effort that keeps it stuck), ``stuck`` and
+    ``direction`` (discrete: 1/0 and ±1). ``backward`` is ``None`` for a freewheel (it cannot slip
+    backward)."""
+
+    name: str
+    effort: sympy.Symbol
+    flow: sympy.Expr
+    forward: sympy.Expr
+    backward: sympy.Expr | None
+    hold: sympy.Symbol
+    stuck: sympy.Symbol
+    direction: sympy.Symbol
+
+
 class CausalForm:
     """The assignments of a graph under a causality, before they are ordered."""
 
@@ -66,6 +89,17 @@ class CausalForm:
         self.causality = causality
         self.time = sympy.Symbol("t", real=True)
         self.parameters = {name: sympy.Symbol(name, real=True) for name in graph.parameters}
+        #: Run-time values that are not parameters: discrete variables, then the table data offsets.
+        self.discrete = {name: sympy.Symbol(name, real=True) for name in graph.discrete}
+        self.offsets = {**{table_offset_name(n): sympy.Symbol(table_offset_name(n), real=True) for n in graph.tables},
+                        **{input_offset_name(n): sympy.Symbol(input_offset_name(n), real=True) for n in graph.inputs}}
+        self.signals = {name: sympy.Symbol(name, real=True) for name in graph.signals}
+        self.signal_rates: dict[str, sympy.Expr] = {}
+        self.friction: dict[str, Friction] = {}
+        for name, element in graph.elements.items():
+            if is_friction(element):
+                for variable in ("stuck", "direction"):
+                    self.discrete[f"{name}.{variable}"] = sympy.Symbol(f"{name}.{variable}", real=True)
         self.effort: dict[int, sympy.Symbol] = {}
         self.flow: dict[int, sympy.Symbol] = {}
         for bond in graph.bonds:
@@ -80,6 +114,18 @@ class CausalForm:
                        for name, e in graph.elements.items() if e.kind.is_storage}
         for name, element in graph.elements.items():
             self._element(name, element)
+        for name, sig in graph.signals.items():
+            where = f"signal '{name}'" + (", der" if sig.state else "")
+            value = self.convert(sig.expr, where, sig.line)
+            if sig.state:
+                self.signal_rates[name] = value
+            else:
+                self.nodes.append(Node(self.signals[name], value, f"signal {name}"))
+
+    @property
+    def runtime(self) -> dict[str, sympy.Symbol]:
+        """Every entry of the run-time parameter vector, in order: parameters, discrete, offsets."""
+        return {**self.parameters, **self.discrete, **self.offsets}
 
     def _bond_label(self, bond) -> str:
         ends = [end for end in (bond.head, bond.tail) if self.graph.elements[end].kind.is_one_port]
@@ -89,28 +135,45 @@ class CausalForm:
     # -- expressions -------------------------------------------------------------------------
     def law(self, name: str, law: str, local: dict[str, sympy.Symbol] | None = None) -> sympy.Expr:
         element = self.graph.elements[name]
+        return self.convert(element.laws[law], f"element '{name}', {law}", element.line, local)
+
+    def convert(self, expr, where: str, line: int | None, local: dict[str, sympy.Symbol] | None = None) -> sympy.Expr:
+        """The sympy form of a model expression (names resolved as the graph validated them)."""
         local = local or {}
 
         def symbol_for(used: str) -> sympy.Basic:
             if used == "t":
                 return self.time
-            if used in local:
-                return local[used]
-            if used in self.parameters:
-                return self.parameters[used]
+            for names in (local, self.parameters, self.discrete, self.signals):
+                if used in names:
+                    return names[used]
+            if used in self.graph.inputs:
+                return Lookup1(self.time, self.offsets[input_offset_name(used)])
             owner, _, variable = used.rpartition(".")
             return self.reference(owner, variable)
 
         try:
-            return to_sympy(element.laws[law], symbol_for)
+            return to_sympy(expr, symbol_for, functions=self._table_calls())
         except (ValueError, TypeError) as error:
-            raise ModelError(Problem(f"cannot use this law: {error}", f"element '{name}', {law}", element.line)) from None
+            raise ModelError(Problem(f"cannot use this expression: {error}", where, line)) from None
+
+    def _table_calls(self) -> dict:
+        calls = {}
+        for name, table in self.graph.tables.items():
+            offset = self.offsets[table_offset_name(name)]
+            calls[name] = (lambda u, offset=offset: Lookup1(u, offset)) if table.dims == 1 else \
+                (lambda u, w, offset=offset: Lookup2(u, w, offset))
+        return calls
 
     def reference(self, owner: str, variable: str) -> sympy.Symbol:
         """The symbol of ``owner.variable`` (validated by the graph already)."""
         element = self.graph.elements[owner]
         if variable in ("p", "q"):
             return self.stored[owner]
+        if variable in ("stuck", "direction"):
+            return self.discrete[f"{owner}.{variable}"]
+        if variable == "hold":
+            return sympy.Symbol(f"{owner}.hold", real=True)
         if element.kind.is_one_port:
             bond = self.graph.one_port_bond(owner)
         else:
@@ -142,6 +205,8 @@ class CausalForm:
             elif kind.is_flow_source:
                 self._assign(f, self.law(name, "flow"), name)
                 self.inputs[name] = f
+            elif is_friction(element):
+                self._friction(name, element, e, f, sets_effort)
             elif kind is Kind.R:
                 self._resistor(name, element, e, f, sets_effort)
             else:
@@ -183,6 +248,23 @@ class CausalForm:
         else:
             self.inverted[name] = "numeric"
             self.nodes.append(Node(e, law - s * f, name, implicit=True))
+
+    def _friction(self, name, element, e, f, sets_effort: bool) -> None:
+        """e = hold if stuck, else forward (slipping with f > 0) or backward (f < 0); see friction.py."""
+        if not sets_effort:  # the causality layer gives friction effort-out, like a source
+            raise AssertionError(f"friction element {name} without effort-out causality")
+        s = self.graph.one_port_bond(name).sign_at(name)
+        hold = self.reference(name, "hold")
+        stuck, direction = self.discrete[f"{name}.stuck"], self.discrete[f"{name}.direction"]
+        if "friction" in element.laws:
+            capacity = self.law(name, "friction")
+            forward, backward = capacity, -capacity
+            slipping = sympy.Piecewise((forward, direction > 0), (backward, True))
+        else:
+            forward, backward = self.law(name, "freewheel"), None
+            slipping = forward
+        self._assign(e, sympy.Piecewise((hold, stuck > sympy.Rational(1, 2)), (slipping, True)), name)
+        self.friction[name] = Friction(name, e, s * f, forward, backward, hold, stuck, direction)
 
     def _storage(self, name, element, e, f, sets_effort: bool) -> None:
         """I: f = p/m or Φ(p), dp/dt = e; C: e = k·q, q/c or Φ(q), dq/dt = f (port variables)."""

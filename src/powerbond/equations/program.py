@@ -12,6 +12,8 @@ earlier steps. ``jacobian`` (when given) holds exact entries d(dx_i/dt)/dx_j com
 ``jacobian_steps``; when it is ``None`` the code generator differentiates numerically.
 ``breakpoints`` are expressions of the parameters only: times at which the right-hand side is
 discontinuous (``t <= l/v`` gives ``l/v``); solvers stop and restart exactly there.
+``events`` are zero crossings located by the solvers, each followed by assignments to states or
+discrete variables (entries of ``p`` named in ``discrete_names``, which events may change).
 """
 
 from __future__ import annotations
@@ -50,6 +52,21 @@ Step = Union[Assign, ImplicitBlock]
 
 
 @dataclass(frozen=True)
+class EventCode:
+    """Event ``name``: when ``condition`` crosses zero in ``direction`` (+1 rising: from < 0 to >= 0,
+    −1 falling, 0 both) while ``guard`` (a condition or None) holds, assign ``target = expr`` for
+    each assignment, every value computed before any is written. ``initial`` events are applied
+    once at the start instead."""
+
+    name: str
+    condition: sympy.Expr
+    direction: int
+    guard: sympy.Basic | None
+    assignments: tuple[tuple[sympy.Symbol, sympy.Expr], ...]
+    initial: bool = False
+
+
+@dataclass(frozen=True)
 class Program:
     time: sympy.Symbol
     states: tuple[sympy.Symbol, ...]
@@ -63,6 +80,8 @@ class Program:
     state_names: tuple[str, ...] = field(default=())
     output_names: tuple[str, ...] = field(default=())
     parameter_names: tuple[str, ...] = field(default=())
+    events: tuple[EventCode, ...] = ()
+    discrete_names: tuple[str, ...] = ()
 
     @property
     def implicit_blocks(self) -> tuple[ImplicitBlock, ...]:

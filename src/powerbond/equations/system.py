@@ -20,6 +20,8 @@ from powerbond.graph import BondGraph, Kind
 from .breakpoints import find_breakpoints
 from .dependent import UnsupportedDependent, dependent_nodes, resolve
 from .derive import CausalForm
+from .events import model_events
+from .friction import friction_events, hold_nodes
 from .jacobian import forward_jacobian
 from .loops import DIFFERENTIABLE_LIMIT, Loop, SingularLoop, order_steps
 from .program import Assign, Program
@@ -82,27 +84,30 @@ def derive_equations(graph: BondGraph) -> Equations:
     """
     causality, form, steps, loops = _causal_steps(graph)
 
-    storage = list(form.storage.values())
-    states = [s for s in storage if s.integral]
-    derivatives = [s.received for s in states]
+    storage = [s for s in form.storage.values() if s.integral]
+    states = [s.symbol for s in storage] + [form.signals[name] for name in form.signal_rates]
+    derivatives = [s.received for s in storage] + list(form.signal_rates.values())
     outputs = _outputs(graph, form)
-    jacobian = forward_jacobian(steps, derivatives, [s.symbol for s in states])
+    jacobian = forward_jacobian(steps, derivatives, states)
     every = [step.expr for step in steps if isinstance(step, Assign)]
     every += [r for step in steps if not isinstance(step, Assign) for r in step.residuals]
     breakpoints = find_breakpoints(every, form.time, set(form.parameters.values()))
+    runtime = form.runtime
     program = Program(
         time=form.time,
-        states=tuple(s.symbol for s in states),
-        parameters=tuple(form.parameters.values()),
+        states=tuple(states),
+        parameters=tuple(runtime.values()),
         steps=tuple(steps),
         derivatives=tuple(derivatives),
         outputs=tuple(o.expr for o in outputs),
         breakpoints=tuple(breakpoints),
         jacobian_steps=tuple(jacobian[0]) if jacobian else (),
         jacobian=tuple(jacobian[1]) if jacobian else None,
-        state_names=tuple(str(s.symbol) for s in states),
+        state_names=tuple(str(s) for s in states),
         output_names=tuple(o.name for o in outputs),
-        parameter_names=tuple(form.parameters),
+        parameter_names=tuple(runtime),
+        events=tuple(friction_events(form) + model_events(form)),
+        discrete_names=tuple(form.discrete),
     )
     return Equations(graph, causality, form, program, loops)
 
@@ -168,11 +173,15 @@ def _attempt(graph: BondGraph, forced: frozenset[str], *, lookahead: bool):
     form = CausalForm(graph, causality)
     try:
         steps, loops = order_steps(form.nodes)
+        extra = []
         if causality.dependent:
             try:
                 extra = dependent_nodes(form, steps)
             except UnsupportedDependent:  # ψ passes through a larger linear loop: solve it symbolically
                 extra = dependent_nodes(form, order_steps(form.nodes, symbolic_limit=DIFFERENTIABLE_LIMIT)[0])
+            steps, loops = order_steps(form.nodes + extra)
+        if form.friction:
+            extra += hold_nodes(form, steps)
             steps, loops = order_steps(form.nodes + extra)
     except (SingularLoop, UnsupportedDependent) as error:
         return error
@@ -184,10 +193,13 @@ NEAR_HOPS = 3
 
 
 def _outputs(graph: BondGraph, form: CausalForm) -> list[Output]:
-    """Computed signals: dependent storage values, one-port e and f, and the e and f of the bonds
-    that join no one-port element. Powers and the other bonds' variables follow from these
-    (``Result``), so nothing is computed twice."""
+    """Computed signals: dependent storage values, signals, discrete variables, friction holds,
+    one-port e and f, and the e and f of the bonds that join no one-port element. Powers and the
+    other bonds' variables follow from these (``Result``), so nothing is computed twice."""
     outputs = [Output(str(s.symbol), s.symbol) for s in form.storage.values() if not s.integral]
+    outputs += [Output(name, form.signals[name]) for name in graph.signals if name not in form.signal_rates]
+    outputs += [Output(name, symbol) for name, symbol in form.discrete.items()]
+    outputs += [Output(str(f.hold), f.hold) for f in form.friction.values()]
     for name, element in graph.elements.items():
         if element.kind.is_one_port:
             bond = graph.one_port_bond(name)

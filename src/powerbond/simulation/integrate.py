@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import integrate as spi
 
-from powerbond.codegen.compiled import CompiledSystem
+from powerbond.codegen.compiled import INITIAL, CompiledSystem
 from powerbond.errors import SimulationError
 
 FIXED = ("rk4", "euler-si")
@@ -35,6 +35,8 @@ SCIPY = {"rk45": "RK45", "dop853": "DOP853", "radau": "Radau", "bdf": "BDF", "ls
 IMPLICIT = ("Radau", "BDF", "LSODA")
 METHODS = FIXED + tuple(SCIPY.values())
 STATE_LIMIT = 1e150
+#: Events firing at one instant this many times in a row are chattering (as PB_ZENO_LIMIT in runtime.c).
+ZENO_LIMIT = 100
 
 
 @dataclass
@@ -49,6 +51,10 @@ class RawRun:
     fail_time: float | None
     fail_state: np.ndarray | None
     method: str
+    #: The events that fired, as (time, name), and how many fired in all (a fixed-step run keeps
+    #: the first CompiledSystem LOG_CAPACITY).
+    events: tuple[tuple[float, str], ...] = ()
+    n_events: int = 0
 
 
 def output_times(t0: float, t_end: float, output_dt: float) -> np.ndarray:
@@ -94,43 +100,101 @@ def _fixed(system, method, times, bps, x0, p, dt) -> RawRun:
     is_output = np.isin(stops, times)
     run = system.integrate_fixed(method, stops, is_output, x0, p, dt)
     k = run.n_written
+    log = tuple((float(t), system.event_names[i]) for t, i in zip(run.event_times, run.event_indices))
     return RawRun(t=times[:k], x=run.out_x[:k], y=run.out_y[:k], success=run.status == 0,
-                  message=run.message, fail_time=run.fail_time, fail_state=run.fail_state, method=method)
+                  message=run.message, fail_time=run.fail_time, fail_state=run.fail_state, method=method,
+                  events=log, n_events=run.n_events)
+
+
+class _Rows:
+    """The output rows of a variable-step run, each with its outputs at the discrete values of its time."""
+
+    def __init__(self, system, p):
+        self.system, self.p = system, p
+        self.t: list[float] = []
+        self.x: list[np.ndarray] = []
+        self.y: list[np.ndarray] = []
+        self.events: list[tuple[float, str]] = []
+
+    def add(self, t: float, x: np.ndarray) -> None:
+        self.y.append(self.system.outputs(t, x, self.p))  # raises SimulationError for a failed block
+        self.t.append(float(t))
+        self.x.append(np.array(x, dtype=float))
 
 
 def _scipy(system, method, times, bps, x0, p, *, rtol, atol, max_step) -> RawRun:
+    p = p.copy()
+    rows = _Rows(system, p)
     edges = np.concatenate([[times[0]], bps, [times[-1]]])
-    rows_t, rows_x = [times[0]], [x0.copy()]
     x = x0.copy()
-    t_last = float(times[0])
     failure = None
-    if not _finite(x):
-        failure = (t_last, "the initial state is not finite")
-        rows_t, rows_x = [], []
+    try:
+        if not _finite(x):
+            raise SimulationError("the initial state is not finite", time=float(times[0]))
+        _start_events(system, float(times[0]), x, p, rows.events)
+        rows.add(times[0], x)
+    except SimulationError as exc:
+        failure = (float(times[0]), str(exc))
     for a, b in zip(edges[:-1], edges[1:]):
         if failure:
             break
         seg = times[(times > a) & (times <= b)]
-        x, t_last, failure = _segment(system, method, float(a), float(b), seg, x, p, rtol, atol, max_step,
-                                      rows_t, rows_x)
-    y = np.empty((len(rows_t), system.n_outputs))
-    for i, (ti, xi) in enumerate(zip(rows_t, rows_x)):
-        try:
-            y[i] = system.outputs(ti, xi, p)
-        except SimulationError as exc:
-            y, rows_t, rows_x = y[:i], rows_t[:i], rows_x[:i]
-            failure = failure or (float(ti), str(exc))
-            break
-    x_arr = np.array(rows_x).reshape(len(rows_x), system.n_states)
+        x, t_last, failure = _segment(system, method, float(a), float(b), seg, x, p, rtol, atol, max_step, rows)
+    x_arr = np.array(rows.x).reshape(len(rows.x), system.n_states)
+    y_arr = np.array(rows.y).reshape(len(rows.y), system.n_outputs)
+    common = dict(t=np.array(rows.t, dtype=float), x=x_arr, y=y_arr, method=method, events=tuple(rows.events),
+                  n_events=len(rows.events))
     if failure:
-        return RawRun(t=np.array(rows_t, dtype=float), x=x_arr, y=y, success=False, message=failure[1],
-                      fail_time=failure[0], fail_state=x.copy(), method=method)
-    return RawRun(t=np.array(rows_t, dtype=float), x=x_arr, y=y, success=True, message="ok",
-                  fail_time=None, fail_state=None, method=method)
+        return RawRun(success=False, message=failure[1], fail_time=failure[0], fail_state=x.copy(), **common)
+    return RawRun(success=True, message="ok", fail_time=None, fail_state=None, **common)
 
 
-def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows_t, rows_x):
-    """Integrate ``[a, b]`` appending output rows; returns ``(last good x, its time, failure or None)``."""
+def _start_events(system, t0: float, x, p, log) -> None:
+    for k, direction in enumerate(system.event_directions):
+        if direction == INITIAL:
+            system.apply_event(k, t0, x, p)
+            log.append((t0, system.event_names[k]))
+
+
+def _crossed(direction: int, before: float, after: float) -> bool:
+    """The event rule of runtime.c: rising from < 0 to >= 0, falling from > 0 to <= 0, or either."""
+    rising = before < 0.0 <= after
+    falling = before > 0.0 >= after
+    return rising if direction == 1 else falling if direction == -1 else (direction == 0 and (rising or falling))
+
+
+def _armed(system, before, after) -> list[int]:
+    """Events whose guard held before and whose condition crossed between ``before`` and ``after``."""
+    (g0, guard0), (g1, _) = before, after
+    return [k for k, d in enumerate(system.event_directions)
+            if d != INITIAL and guard0[k] and _crossed(d, g0[k], g1[k])]
+
+
+def _locate(system, k, p, dense, lo, g_lo, hi, g_hi) -> float:
+    """Event ``k``'s crossing in (lo, hi] on the dense output (Illinois); the far side of the bracket."""
+    direction = system.event_directions[k]
+    side = 0
+    for _ in range(200):
+        if hi - lo <= 1e-13 * max(1.0, abs(hi)):
+            break
+        tm = hi - g_hi * (hi - lo) / (g_hi - g_lo)
+        if not lo < tm < hi:
+            tm = 0.5 * (lo + hi)
+        gm = system.events(tm, dense(tm), p)[0][k]
+        if _crossed(direction, g_lo, gm):
+            hi, g_hi = tm, gm
+            g_lo = g_lo * 0.5 if side == -1 else g_lo
+            side = -1
+        else:
+            lo, g_lo = tm, gm
+            g_hi = g_hi * 0.5 if side == 1 else g_hi
+            side = 1
+    return hi
+
+
+def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows: _Rows):
+    """Integrate ``[a, b]`` adding output rows and handling events (the solver restarts after each);
+    returns ``(last good x, its time, failure or None)``."""
     lo, hi = math.nextafter(a, math.inf), math.nextafter(b, -math.inf)
     if lo > hi:
         lo = hi = 0.5 * (a + b)
@@ -144,34 +208,53 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows_t
     options = {"rtol": rtol, "atol": atol, "max_step": max_step}
     if method in IMPLICIT:
         options["jac"] = jac
+    has_events = bool(system.event_names)
+    stalled = 0
     idx = 0
-    try:
-        solver = getattr(spi, method)(fun, a, x, b, **options)
-    except SimulationError as exc:
-        return x, a, (a, str(exc))
     t_old, x_old = a, x.copy()
-    while solver.status == "running":
-        try:
-            message = solver.step()
-        except SimulationError as exc:
-            return x_old, t_old, (t_old, str(exc))
-        if solver.status == "failed":
-            return x_old, t_old, (t_old, f"{method} failed: {message}")
-        t_new, x_new = float(solver.t), np.array(solver.y, dtype=float)
-        if not _finite(x_new):
-            return x_old, t_old, (t_old, "the state became non-finite (or |x| >= 1e150): the solution blew up")
-        if idx < len(seg_times) and seg_times[idx] <= t_new:
-            dense = solver.dense_output() if t_new > t_old else None
-            while idx < len(seg_times) and seg_times[idx] <= t_new:
-                ti = float(seg_times[idx])
-                xi = x_new.copy() if (ti == t_new or dense is None) else np.asarray(dense(ti), dtype=float)
-                rows_t.append(ti)
-                rows_x.append(xi)
-                idx += 1
-        t_old, x_old = t_new, x_new
+    try:
+        while True:
+            solver = getattr(spi, method)(fun, t_old, x_old, b, **options)
+            g_old = system.events(t_old, x_old, p) if has_events else None
+            restarted = False
+            while solver.status == "running":
+                message = solver.step()
+                if solver.status == "failed":
+                    return x_old, t_old, (t_old, f"{method} failed: {message}")
+                t_new, x_new = float(solver.t), np.array(solver.y, dtype=float)
+                if not _finite(x_new):
+                    return x_old, t_old, (t_old, "the state became non-finite (or |x| >= 1e150): the solution blew up")
+                dense = solver.dense_output() if t_new > t_old else (lambda _t, x=x_new: x)
+                g_new = system.events(t_new, x_new, p) if has_events else None
+                armed = _armed(system, g_old, g_new) if has_events else []
+                if armed:
+                    t_hit = min(_locate(system, k, p, dense, t_old, g_old[0][k], t_new, g_new[0][k]) for k in armed)
+                    x_hit = np.asarray(dense(t_hit), dtype=float) if t_hit < t_new else x_new
+                    t_new, x_new = t_hit, x_hit
+                while idx < len(seg_times) and seg_times[idx] <= t_new:
+                    ti = float(seg_times[idx])
+                    rows.add(ti, x_new if ti == t_new else np.asarray(dense(ti), dtype=float))
+                    idx += 1
+                t_old, x_old = t_new, x_new.copy()
+                if armed:
+                    g_hit = system.events(t_new, x_old, p)
+                    fired = [k for k in _armed(system, g_old, g_hit) if g_hit[1][k]]
+                    for k in fired:
+                        system.apply_event(k, t_new, x_old, p)
+                        rows.events.append((float(t_new), system.event_names[k]))
+                    stalled = stalled + 1 if fired and len(rows.events) > len(fired) and \
+                        rows.events[-len(fired) - 1][0] == t_new else 0
+                    if stalled > ZENO_LIMIT:
+                        raise SimulationError("events kept firing without time advancing (chattering)", time=t_new)
+                    restarted = True
+                    break
+                g_old = g_new
+            if not restarted or t_old >= b:
+                break
+    except SimulationError as exc:
+        return x_old, t_old, (t_old, str(exc))
     for ti in seg_times[idx:]:  # a solver that stops a rounding error short of b
-        rows_t.append(float(ti))
-        rows_x.append(x_old.copy())
+        rows.add(float(ti), x_old)
     return x_old, b, None
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from powerbond.errors import ModelError, Problem, SimulationError
 from powerbond.expr import evaluate
-from powerbond.graph import BondGraph, Kind, resolve_parameters
+from powerbond.graph import BondGraph, Kind, Table, is_friction, resolve_parameters
 from powerbond.modelfile import SimulationSettings, load_graph
 
 from .result import Result
@@ -102,20 +102,56 @@ class Model:
     def initial_state(self, state_names, values: dict[str, float]) -> np.ndarray:
         x0 = []
         for name in state_names:
-            owner, _, variable = name.rpartition(".")
-            element = self.graph.elements[owner]
-            law = element.laws.get(f"{variable}0")
+            if name in self.graph.signals:
+                signal = self.graph.signals[name]
+                law, what, where, line = signal.initial, "the initial value", f"signal '{name}'", signal.line
+            else:
+                owner, _, variable = name.rpartition(".")
+                element = self.graph.elements[owner]
+                law, what, where, line = element.laws.get(f"{variable}0"), f"{variable}0", f"element '{owner}'", element.line
             try:
                 x0.append(0.0 if law is None else evaluate(law, values))
             except ValueError as error:
-                raise ModelError(Problem(f"cannot evaluate {variable}0: {error}", f"element '{owner}'", element.line)) from None
+                raise ModelError(Problem(f"cannot evaluate {what}: {error}", where, line)) from None
         return np.array(x0, dtype=float)
+
+    def runtime_parameters(self, system, values: dict[str, float],
+                           inputs: dict[str, Table] | None = None) -> np.ndarray:
+        """The compiled system's parameter vector: parameters, discrete variables' initial values
+        (friction elements start slipping forward; their start event decides), tables' data."""
+        inputs = dict(inputs or {})
+        unknown = [name for name in inputs if name not in self.graph.inputs]
+        if unknown:
+            known = ", ".join(self.graph.inputs) or "none"
+            raise ModelError([Problem(f"the model has no such input (inputs: {known})", f"--input {name}")
+                              for name in unknown])
+        problems = [Problem(message, f"input '{name}' ({table.source or 'given'})", table.line)
+                    for name, table in inputs.items() for message in table.problems()]
+        if problems:
+            raise ModelError(problems)
+        every = dict(values)
+        for name, variable in self.graph.discrete.items():
+            try:
+                every[name] = evaluate(variable.initial, values)
+            except ValueError as error:
+                raise ModelError(Problem(f"cannot evaluate the initial value: {error}", f"discrete variable '{name}'",
+                                         variable.line)) from None
+        for name, element in self.graph.elements.items():
+            if is_friction(element):
+                every[f"{name}.stuck"], every[f"{name}.direction"] = 0.0, 1.0
+        from powerbond.codegen.data import pack_parameters
+
+        return pack_parameters(system.parameter_names, every, self.graph.tables, {**self.graph.inputs, **inputs})
 
     # -- simulation -----------------------------------------------------------------------------
     def simulate(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
                  params: dict[str, float] | None = None, output_dt: float | None = None,
-                 rtol: float | None = None, atol: float | None = None, backend: str = "auto") -> Result:
-        """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up."""
+                 rtol: float | None = None, atol: float | None = None, backend: str = "auto",
+                 inputs: dict[str, Table] | None = None) -> Result:
+        """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up.
+
+        ``inputs`` replaces the data of the model's inputs (``{name: Table}``, e.g. from
+        :func:`powerbond.modelfile.csv_input.read_column`) without recompiling."""
         from .integrate import FIXED, METHODS, integrate
 
         settings = self.settings
@@ -132,7 +168,7 @@ class Model:
         values = self.parameter_values(params)
         system = self.compiled(backend=backend)
         x0 = self.initial_state(system.state_names, values)
-        p = np.array([values[name] for name in system.parameter_names], dtype=float)
+        p = self.runtime_parameters(system, values, inputs)
         run = integrate(system, x0=x0, params=p, t_end=t_end, method=method, dt=dt, output_dt=output_dt,
                         rtol=rtol or settings.rtol or 1e-6, atol=atol or settings.atol or 1e-9)
         result = self._result(system, run)
@@ -150,11 +186,15 @@ class Model:
             ends = [end for end in (bond.head, bond.tail) if end in signs]
             if ends:
                 aliases[bond.index + 1] = ends[0]
+        signals = list(self.graph.signals) + list(self.graph.discrete)
+        for name, element in self.graph.elements.items():
+            if is_friction(element):
+                signals += [f"{name}.stuck", f"{name}.direction", f"{name}.hold"]
         return Result(t=np.asarray(run.t), states=np.asarray(run.x), outputs=np.asarray(run.y),
                       state_names=tuple(system.state_names), output_names=tuple(system.output_names),
                       storage_names=tuple(storage), element_names=tuple(one_ports), method=run.method,
                       power_sign=signs, bond_alias=aliases, n_bonds=len(self.graph.bonds),
-                      success=run.success, message=run.message)
+                      success=run.success, message=run.message, signal_names=tuple(signals), events=run.events)
 
     def linearize(self, *, params: dict[str, float] | None = None, at: dict[str, float] | None = None, t: float = 0.0):
         """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``)."""

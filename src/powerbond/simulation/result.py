@@ -1,7 +1,8 @@
 """Simulation results: time, states, and per element its effort, flow and power (into the element).
 
 Columns (docs/conventions.md §1): ``t``; every storage element's state (``body.p``, ``spring.q``;
-dependent storage elements too, computed from the imposed variable); for every one-port element
+dependent storage elements too, computed from the imposed variable); the signals, discrete
+variables and friction elements' ``stuck``/``hold``; for every one-port element
 ``NAME.e``, ``NAME.f`` and ``NAME.power`` (e·f oriented into the element: a source that delivers
 power shows negative power, so the one-port powers sum to zero at every sample); optionally every
 bond's ``bondN.e``, ``bondN.f`` and ``bondN.power`` (tail → head).
@@ -30,6 +31,14 @@ class Result:
     n_bonds: int = 0
     success: bool = True
     message: str = ""
+    #: Signals, signal states, discrete variables, friction ``NAME.stuck``/``NAME.direction``/``NAME.hold``.
+    signal_names: tuple[str, ...] = ()
+    #: The events that fired: (time [s], name), in order.
+    events: tuple[tuple[float, str], ...] = ()
+
+    def event_times(self, name: str) -> np.ndarray:
+        """The times [s] at which event ``name`` fired."""
+        return np.array([t for t, fired in self.events if fired == name], dtype=float)
 
     def __post_init__(self):
         self._state_index = {name: i for i, name in enumerate(self.state_names)}
@@ -54,7 +63,7 @@ class Result:
         raise KeyError(f"no signal '{name}' (signals: {', '.join(self.columns()[:20])}, …)")
 
     def columns(self, *, bonds: bool = False) -> list[str]:
-        names = ["t", *self.storage_names]
+        names = ["t", *self.storage_names, *self.signal_names]
         for element in self.element_names:
             names += [f"{element}.e", f"{element}.f", f"{element}.power"]
         if bonds:

@@ -1,0 +1,94 @@
+"""Ideal stick–slip friction without chatter (docs/events.md, "Friction").
+
+A friction R (law ``friction: T`` or ``freewheel: T``) has effort-out causality and two discrete
+variables: ``stuck`` (1/0) and ``direction`` (±1). Slipping, its effort is the capacity in the
+slip direction (+T forward, −T backward; a freewheel's T forward, and it never slips backward).
+Stuck, its effort is ``hold``: the effort that keeps the slip f (the flow into it, a function
+of the states) from changing,
+
+    0 = df/dt = Σ_j ∂f/∂x_j · dx_j/dt + ∂f/∂t     with this element's effort = hold,
+
+an equation linear in ``hold`` for linear inertias; it is solved with the other equations (loops.py).
+Mode changes are events located by the solver, never a sign test inside the right-hand side:
+
+* lock: slipping and f crosses zero → stuck if backward ≤ hold ≤ forward, else it slips the other way;
+* unlock: stuck and hold rises through forward (slip forward) or falls through backward (backward);
+* at the start: stuck if f = 0 and the hold is within capacity, else slipping in the sign of f.
+
+The slip is then exactly constant while stuck (zero up to the root-finding tolerance at the lock),
+and every change of mode is one event.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from powerbond.errors import ModelError, Problem
+
+from .derive import CausalForm, Friction, Node
+from .jacobian import partial
+from .program import EventCode, Step
+from .dependent import resolve
+
+HALF = sympy.Rational(1, 2)
+
+
+def hold_nodes(form: CausalForm, steps: list[Step]) -> list[Node]:
+    """One implicit node per friction element: ``df/dt = 0`` with its effort equal to ``hold``.
+
+    ``steps`` are the ordered assignments without these nodes (``hold`` still a free symbol).
+    """
+    if not form.friction:
+        return []
+    resolved = resolve(steps)
+    rates = {s.symbol: s.received for s in form.storage.values() if s.integral}
+    rates.update({form.signals[name]: rate for name, rate in form.signal_rates.items()})
+    holds = {f.hold for f in form.friction.values()}
+    nodes = []
+    for friction in form.friction.values():
+        element = form.graph.elements[friction.name]
+        slip = friction.flow.xreplace(resolved)
+        if slip.free_symbols & (holds | {f.effort for f in form.friction.values()}):
+            raise ModelError(Problem("the slip of this friction element depends on friction efforts without an "
+                                     "inertia in between; put an inertia on each side", f"element '{friction.name}'",
+                                     element.line))
+        stuck_here = {friction.stuck: sympy.Integer(1)}
+        rate = partial(slip, form.time)
+        for state in sorted(slip.free_symbols & rates.keys(), key=str):
+            rate += partial(slip, state) * rates[state].xreplace(resolved).xreplace(stuck_here)
+        if friction.hold not in rate.free_symbols:
+            raise ModelError(Problem("no effort of this friction element can hold it stuck (its slip does not "
+                                     "depend on an inertia it drives)", f"element '{friction.name}'", element.line))
+        nodes.append(Node(friction.hold, rate, friction.name, implicit=True))
+    return nodes
+
+
+def friction_events(form: CausalForm) -> list[EventCode]:
+    """The lock, unlock and initial events of every friction element (module docstring)."""
+    events = []
+    for f in form.friction.values():
+        within = f.hold <= f.forward if f.backward is None else sympy.And(f.backward <= f.hold, f.hold <= f.forward)
+        holds = sympy.Piecewise((1, within), (0, True))
+        slipping = f.stuck < HALF
+        # direction after a lock attempt: the side the hold torque pushes to, if it cannot hold
+        if f.backward is None:
+            pushed = sympy.Integer(1)
+        else:
+            pushed = sympy.Piecewise((1, f.hold > f.forward), (-1, f.hold < f.backward), (f.direction, True))
+        events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, 1, slipping,
+                                ((f.stuck, holds), (f.direction, pushed))))
+        stuck = f.stuck > HALF
+        events.append(EventCode(f"{f.name}.unlock_forward", f.hold - f.forward, 1, stuck,
+                                ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(1)))))
+        if f.backward is not None:
+            events.append(EventCode(f"{f.name}.unlock_backward", f.backward - f.hold, 1, stuck,
+                                    ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(-1)))))
+        at_rest = sympy.Eq(f.flow, 0)
+        start_stuck = sympy.Piecewise((holds, at_rest), (0, True))
+        start_direction = sympy.Piecewise((1, f.flow > 0), (-1, f.flow < 0), (pushed, True))
+        events.append(EventCode(f"{f.name}.start", sympy.Integer(0), 0, None,
+                                ((f.stuck, start_stuck), (f.direction, start_direction)), initial=True))
+    return events
+
+
+__all__ = ["Friction", "friction_events", "hold_nodes"]
