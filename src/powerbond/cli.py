@@ -58,6 +58,25 @@ def _assignments(pairs: tuple[str, ...], option: str) -> dict[str, float]:
     return values
 
 
+def _input_tables(specs: tuple[str, ...]) -> dict:
+    """``--input NAME=FILE:COLUMN`` (FILE relative to the current directory) → ``{NAME: Table}``."""
+    if not specs:
+        return {}
+    from powerbond.modelfile.csv_input import read_column
+
+    parsed = {}
+    for spec in specs:
+        name, sep, rest = spec.partition("=")
+        file, colon, column = rest.rpartition(":")
+        name, file, column = name.strip(), file.strip(), column.strip()
+        if not (sep and colon and name and file and column):
+            raise ModelError(f"--input {spec!r}: expected NAME=FILE:COLUMN (e.g. v_ref=trace.csv:speed)")
+        if name in parsed:
+            raise ModelError(f"--input {spec!r}: input '{name}' is given twice")
+        parsed[name] = (file, column)
+    return {name: read_column(file, column, name=name) for name, (file, column) in parsed.items()}
+
+
 def _load(path: str):
     from powerbond.simulation.model import load
 
@@ -135,21 +154,25 @@ def linearize(model, sets, at, time, as_json):
 @click.option("--rtol", type=float, help="Relative tolerance of variable-step methods (default 1e-6).")
 @click.option("--atol", type=float, help="Absolute tolerance of variable-step methods (default 1e-9).")
 @set_option
+@click.option("--input", "input_specs", multiple=True, metavar="NAME=FILE:COLUMN",
+              help="Drive input NAME by COLUMN of the CSV FILE over its time column (repeatable).")
 @click.option("--out", type=click.Path(dir_okay=False), help="Write the results: FILE.csv or FILE.parquet.")
 @click.option("--bonds", is_flag=True, help="Also write every bond's effort, flow and power.")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Plot chosen signals to FILE.png.")
 @click.option("--signals", help="Comma-separated signals to plot (default: the states).")
 @click.option("--backend", type=click.Choice(["auto", "c", "python"]), default="auto", show_default=True)
 @guarded
-def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, out, bonds, plot, signals, backend):
+def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, out, bonds, plot, signals, backend):
     """Simulate MODEL and write/plot the results."""
     loaded = _load(model)
     chosen = [s.strip() for s in signals.split(",") if s.strip()] if signals else None
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
+    inputs = _input_tables(input_specs)
     try:
         result = loaded.simulate(t_end, dt=dt, method=method, params=_assignments(sets, "--set"),
-                                 output_dt=output_dt, rtol=rtol, atol=atol, backend=backend)
+                                 output_dt=output_dt, rtol=rtol, atol=atol, backend=backend,
+                                 inputs=inputs or None)
     except SimulationError as error:
         if error.partial is not None:
             _write(error.partial, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)

@@ -1,0 +1,14 @@
+# expect: line 10: submodel 'strut': 'kk' is not a parameter of strut (its parameters: k, c)
+name: quarter
+parameters:
+  m: 250         # body mass [kg]
+elements:
+  road:   {type: Sf, flow: "0.05*sin(2*pi*t)"}
+  body_v: {type: '1'}
+  body:   {type: I, inertia: m}
+submodels:
+  strut:  {file: ../../examples/strut.yaml, parameters: {kk: 16000}}
+bonds:
+  - [road, strut.bottom]
+  - [strut.top, body_v]
+  - [body_v, body]

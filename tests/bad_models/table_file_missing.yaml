@@ -1,0 +1,19 @@
+# expect: line 19: table 'engine': cannot read no_such_map.csv: no such file
+name: quarter
+parameters:
+  m: 250         # body mass [kg]
+  k: 16000       # stiffness [N/m]
+  c: 1000        # damping [N s/m]
+elements:
+  road:   {type: Sf, flow: "0.05*sin(2*pi*t)"}
+  wheel:  {type: '1'}
+  body:   {type: I, inertia: m}
+  spring: {type: C, stiffness: k}
+  damper: {type: R, resistance: c}
+bonds:
+  - [road, wheel]
+  - [wheel, body]
+  - [wheel, spring]
+  - [wheel, damper]
+tables:
+  engine: {file: no_such_map.csv, grid: true}

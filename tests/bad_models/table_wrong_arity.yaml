@@ -1,0 +1,21 @@
+# expect: line 21: signal 'tq': torque() takes 2 arguments, got 1
+name: quarter
+parameters:
+  m: 250         # body mass [kg]
+  k: 16000       # stiffness [N/m]
+  c: 1000        # damping [N s/m]
+elements:
+  road:   {type: Sf, flow: "0.05*sin(2*pi*t)"}
+  wheel:  {type: '1'}
+  body:   {type: I, inertia: m}
+  spring: {type: C, stiffness: k}
+  damper: {type: R, resistance: c}
+bonds:
+  - [road, wheel]
+  - [wheel, body]
+  - [wheel, spring]
+  - [wheel, damper]
+tables:
+  torque: {x: [0, 1], y: [0, 1], values: [[0, 1], [2, 3]]}
+signals:
+  tq: torque(t)

@@ -1,0 +1,120 @@
+"""Stick–slip friction (equations/friction.py) against the closed-form two-inertia solutions.
+
+Slipping forward, J1 ω1' = T1 − Tc and J2 ω2' = Tc − T2, so the slip s = ω1 − ω2 falls linearly,
+s(t) = w10 − a t with a = (Tc − T1)/J1 + (Tc − T2)/J2: the clutch locks at t_lock = w10/a, having
+dissipated Tc·w10·t_lock/2. Locked, both turn at one speed and the clutch holds
+(J2 T1 + J1 T2)/(J1 + J2); it slips again when that exceeds Tc.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import powerbond
+from powerbond.graph import I, One, R, Se, Zero, BondGraph, state
+
+J1, J2, T1, T2, TC, W10 = 1.0, 2.0, 10.0, 2.0, 20.0, 50.0
+A = (TC - T1) / J1 + (TC - T2) / J2
+T_LOCK = W10 / A
+T_STEP, T2_STEP = 6.0, 55.0  # a load step that the clutch cannot hold
+
+
+def clutch_graph(*, load="-T2 if t < t_step else -T2b"):
+    graph = BondGraph.from_parts("clutch", [
+        Se("motor", "T1"), One("a"), I("J1", inertia="J1v", p0="J1v*w10"), Zero("c"), R("clutch", friction="Tc"),
+        One("b"), I("J2", inertia="J2v"), Se("load", load)],
+        [("motor", "a"), ("a", "J1"), ("a", "c"), ("c", "clutch"), ("c", "b"), ("b", "J2"), ("load", "b")],
+        parameters={"T1": T1, "T2": T2, "T2b": T2_STEP, "t_step": T_STEP, "J1v": J1, "J2v": J2, "Tc": TC,
+                    "w10": W10})
+    # quadratures of the powers, integrated by the solver: what the clutch dissipated, what the sources gave
+    graph.add_signal(state("dissipated", der="clutch.e*clutch.f"))
+    graph.add_signal(state("supplied", der="motor.e*motor.f + load.e*load.f"))
+    return graph
+
+
+@pytest.mark.parametrize("method, tolerance, energy", [("rk4", 1e-9, 1e-9), ("euler-si", 1e-9, 1e-3),
+                                                       ("RK45", 1e-7, 1e-7), ("LSODA", 1e-6, 1e-6),
+                                                       ("Radau", 1e-6, 1e-6)])
+def test_lock_time_and_slip_energy_match_the_closed_form(method, tolerance, energy):
+    """(The slip is linear in time, so even the first-order Euler step locks exactly; its
+    quadrature of the dissipated power is first order.)"""
+    result = powerbond.Model(clutch_graph(load="-T2")).simulate(4.0, method=method, dt=1e-3, output_dt=0.01,
+                                                                 rtol=1e-10, atol=1e-12)
+    (lock,) = result.event_times("clutch.lock")
+    assert lock == pytest.approx(T_LOCK, abs=tolerance * 10)
+    after = result.t > lock + 1e-6
+    assert np.all(result["clutch.stuck"][after] == 1.0)
+    assert result["dissipated"][-1] == pytest.approx(TC * W10 * T_LOCK / 2, rel=energy)
+    hold = (J2 * T1 + J1 * T2) / (J1 + J2)
+    assert np.allclose(result["clutch.e"][after], hold, rtol=1e-9)
+
+
+def test_locked_phase_holds_zero_slip_and_a_torque_step_unlocks_it():
+    result = powerbond.Model(clutch_graph()).simulate(9.0, method="rk4", dt=1e-3, output_dt=0.005)
+    names = [name for _, name in result.events]
+    assert names == ["clutch.start", "clutch.lock", "clutch.unlock_forward"]  # one event per mode change, no chatter
+    (unlock,) = result.event_times("clutch.unlock_forward")
+    # the hold needed after the step, (J2 T1 + J1 T2b)/(J1 + J2) = 25, is above the capacity
+    hold_after = (J2 * T1 + J1 * T2_STEP) / (J1 + J2)
+    assert hold_after > TC
+    assert unlock == pytest.approx(T_STEP, abs=1e-9)
+    locked = (result.t > T_LOCK + 1e-6) & (result.t < T_STEP - 1e-6)
+    slip = result["J1.f"] - result["J2.f"]
+    assert np.max(np.abs(slip[locked])) < 1e-9
+    # slipping again: the slip grows at (T1 − Tc)/J1 − (Tc − T2b)/J2 from zero
+    t = result.t[result.t > T_STEP + 1e-3]
+    rate = (T1 - TC) / J1 - (TC - T2_STEP) / J2
+    assert np.allclose(slip[result.t > T_STEP + 1e-3], rate * (t - T_STEP), atol=1e-8)
+
+
+def test_energy_balance_closes_through_slip_lock_and_unlock():
+    result = powerbond.Model(clutch_graph()).simulate(9.0, method="rk4", dt=1e-3, output_dt=0.01)
+    kinetic = result["J1.p"] ** 2 / (2 * J1) + result["J2.p"] ** 2 / (2 * J2)
+    balance = result["supplied"] - (kinetic - kinetic[0]) - result["dissipated"]
+    assert np.max(np.abs(balance)) < 1e-8 * kinetic[0]
+    assert np.all(np.diff(result["dissipated"]) >= -1e-12)  # a friction element never gives energy back
+
+
+def test_a_coulomb_brake_stops_a_flywheel_and_holds_it_without_chatter():
+    graph = BondGraph.from_parts("brake", [One("shaft"), I("wheel", inertia=2.0, p0=2.0 * 30.0),
+                                           R("brake", friction=12.0), Se("drive", "5*sin(t)")],
+                                 [("shaft", "wheel"), ("shaft", "brake"), ("drive", "shaft")])
+    result = powerbond.Model(graph).simulate(20.0, method="RK45", output_dt=0.01, rtol=1e-9, atol=1e-12)
+    # slipping forward: 2 ω' = 5 sin t − 12 → ω = 30 + (5(1 − cos t) − 12 t)/2
+    (stop,) = result.event_times("brake.lock")
+    from scipy.optimize import brentq
+
+    expected = brentq(lambda t: 30 + (5 * (1 - math.cos(t)) - 12 * t) / 2, 4.0, 6.0)
+    assert stop == pytest.approx(expected, abs=1e-6)
+    assert [name for _, name in result.events] == ["brake.start", "brake.lock"]  # |5 sin t| < 12 holds it
+    stopped = result.t > stop + 1e-6
+    assert np.max(np.abs(result["wheel.f"][stopped])) < 1e-9
+    assert np.allclose(result["brake.e"][stopped], 5 * np.sin(result.t[stopped]), atol=1e-9)
+
+
+def test_a_freewheel_runs_free_backward_locks_when_the_driver_catches_up_and_releases():
+    graph = BondGraph.from_parts("freewheel", [
+        Se("rider", "8 if t < 6 else -8"), One("a"), I("crank", inertia=0.5), Zero("c"),
+        R("hub", freewheel=0.0), One("b"), I("wheel", inertia=2.0, p0=2.0 * 10.0), R("drag", resistance=0.4)],
+        [("rider", "a"), ("a", "crank"), ("a", "c"), ("c", "hub"), ("c", "b"), ("b", "wheel"), ("b", "drag")])
+    result = powerbond.Model(graph).simulate(10.0, method="rk4", dt=1e-3, output_dt=0.01)
+    names = [name for _, name in result.events]
+    assert names == ["hub.start", "hub.lock", "hub.unlock_backward"]
+    # free: crank ω = 16 t, wheel ω = 10 exp(−0.2 t); they meet where 16 t = 10 exp(−0.2 t)
+    from scipy.optimize import brentq
+
+    meet = brentq(lambda t: 16 * t - 10 * math.exp(-0.2 * t), 0.0, 2.0)
+    (lock,) = result.event_times("hub.lock")
+    assert lock == pytest.approx(meet, abs=1e-9)
+    (release,) = result.event_times("hub.unlock_backward")
+    assert release == pytest.approx(6.0, abs=1e-9)  # the rider's torque reverses: the hub cannot pull back
+    assert np.all(result["hub.e"][(result.t > lock + 1e-6) & (result.t < 6.0)] > 0)
+
+
+def test_friction_needs_an_inertia_to_hold():
+    graph = BondGraph.from_parts("bad", [
+        Se("push", 1.0), One("j"), R("pad", friction=2.0), R("damper", resistance=1.0)],
+        [("push", "j"), ("j", "pad"), ("j", "damper")])
+    with pytest.raises(powerbond.ModelError, match="pad"):
+        powerbond.Model(graph).equations()
