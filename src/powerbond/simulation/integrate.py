@@ -78,9 +78,9 @@ def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: flo
         raise ValueError(f"output_dt must be a positive number, got {output_dt!r}")
     x0 = np.asarray(x0, dtype=float).reshape(-1)
     p = np.asarray(params, dtype=float).reshape(-1)
-    if x0.shape[0] != system.n_states or p.shape[0] != system.n_parameters:
+    if x0.shape[0] != system.n_states or p.shape[0] < system.n_parameters:
         raise ValueError(f"x0 has {x0.shape[0]} entries and params {p.shape[0]}; the system expects "
-                         f"{system.n_states} states and {system.n_parameters} parameters")
+                         f"{system.n_states} states and at least {system.n_parameters} parameters")
     times = output_times(t0, t_end, float(output_dt))
     try:
         bps = system.breakpoints(p)
