@@ -27,6 +27,7 @@ import sympy
 from powerbond.causality import Causality
 from powerbond.errors import ModelError, Problem
 from powerbond.expr import to_sympy
+from powerbond.expr.sympy_form import to_sympy_condition
 from powerbond.graph import BondGraph, Kind, is_friction
 
 from .laws import invert
@@ -68,14 +69,14 @@ class Storage:
 class Friction:
     """A stick–slip R: its port flow (the slip), the effort while slipping forward (f > 0) and
     backward, and its symbols: ``hold`` (the effort that keeps it stuck), ``stuck`` and
-    ``direction`` (discrete: 1/0 and ±1). ``backward`` is ``None`` for a freewheel (it cannot slip
-    backward)."""
+    ``direction`` (discrete: 1/0 and ±1). ``forward`` is ``None`` for a freewheel (it never slips
+    forward: it holds any effort above its backward drag)."""
 
     name: str
     effort: sympy.Symbol
     flow: sympy.Expr
-    forward: sympy.Expr
-    backward: sympy.Expr | None
+    forward: sympy.Expr | None
+    backward: sympy.Expr
     hold: sympy.Symbol
     stuck: sympy.Symbol
     direction: sympy.Symbol
@@ -137,8 +138,10 @@ class CausalForm:
         element = self.graph.elements[name]
         return self.convert(element.laws[law], f"element '{name}', {law}", element.line, local)
 
-    def convert(self, expr, where: str, line: int | None, local: dict[str, sympy.Symbol] | None = None) -> sympy.Expr:
-        """The sympy form of a model expression (names resolved as the graph validated them)."""
+    def convert(self, expr, where: str, line: int | None, local: dict[str, sympy.Symbol] | None = None, *,
+                condition: bool = False) -> sympy.Basic:
+        """The sympy form of a model expression (names resolved as the graph validated them); with
+        ``condition`` a boolean (a number means "not zero")."""
         local = local or {}
 
         def symbol_for(used: str) -> sympy.Basic:
@@ -152,8 +155,9 @@ class CausalForm:
             owner, _, variable = used.rpartition(".")
             return self.reference(owner, variable)
 
+        convert = to_sympy_condition if condition else to_sympy
         try:
-            return to_sympy(expr, symbol_for, functions=self._table_calls())
+            return convert(expr, symbol_for, functions=self._table_calls())
         except (ValueError, TypeError) as error:
             raise ModelError(Problem(f"cannot use this expression: {error}", where, line)) from None
 
@@ -261,8 +265,8 @@ class CausalForm:
             forward, backward = capacity, -capacity
             slipping = sympy.Piecewise((forward, direction > 0), (backward, True))
         else:
-            forward, backward = self.law(name, "freewheel"), None
-            slipping = forward
+            forward, backward = None, -self.law(name, "freewheel")
+            slipping = backward
         self._assign(e, sympy.Piecewise((hold, stuck > sympy.Rational(1, 2)), (slipping, True)), name)
         self.friction[name] = Friction(name, e, s * f, forward, backward, hold, stuck, direction)
 

@@ -40,7 +40,25 @@ def equations_text(equations: Equations) -> str:
         lines.append(f"{name} = {expr}")
     for name, expr in equations.state_equations().items():
         lines.append(f"d({name})/dt = {expr}")
+    lines += event_report(equations)
     return "\n".join(lines) + "\n"
+
+
+def event_report(equations: Equations) -> list[str]:
+    """The discrete variables and one line per event: when, guard, assignments (docs/events.md)."""
+    program = equations.program
+    if not program.events:
+        return []
+    lines = [f"# discrete variables: {', '.join(program.discrete_names)}"]
+    rule = {1: "rises through 0", -1: "falls through 0", 0: "crosses 0"}
+    for event in program.events:
+        done = "; ".join(f"{target} := {value}" for target, value in event.assignments) or "(stop only)"
+        if event.initial:
+            lines.append(f"event {event.name} at the start: {done}")
+            continue
+        guard = f" while {event.guard}" if event.guard is not None else ""
+        lines.append(f"event {event.name} when {event.condition} {rule[event.direction]}{guard}: {done}")
+    return lines
 
 
 def _latex_name(name: str) -> str:

@@ -35,7 +35,7 @@ def model_events(form: CausalForm) -> list[EventCode]:
         if value.free_symbols <= constant:
             raise ModelError(Problem(f"the condition {event.condition} never changes between events (it depends on "
                                      "no state, signal, input or t), so it can never cross zero", where, event.line))
-        guard = None if event.guard is None else form.convert(event.guard, f"{where}, if", event.line)
+        guard = None if event.guard is None else form.convert(event.guard, f"{where}, if", event.line, condition=True)
         assignments = tuple((_target(form, name), form.convert(expr, f"{where}, do {name}", event.line))
                             for name, expr in event.assignments)
         codes.append(EventCode(event.name, value, direction, guard, assignments))

@@ -2,7 +2,8 @@
 
 A friction R (law ``friction: T`` or ``freewheel: T``) has effort-out causality and two discrete
 variables: ``stuck`` (1/0) and ``direction`` (±1). Slipping, its effort is the capacity in the
-slip direction (+T forward, −T backward; a freewheel's T forward, and it never slips backward).
+slip direction (+T forward, −T backward). A freewheel (one-way clutch) never slips forward: it
+holds any effort ≥ −T and runs free backward (f < 0) with the drag effort −T.
 Stuck, its effort is ``hold``: the effort that keeps the slip f (the flow into it, a function
 of the states) from changing,
 
@@ -67,25 +68,25 @@ def friction_events(form: CausalForm) -> list[EventCode]:
     """The lock, unlock and initial events of every friction element (module docstring)."""
     events = []
     for f in form.friction.values():
-        within = f.hold <= f.forward if f.backward is None else sympy.And(f.backward <= f.hold, f.hold <= f.forward)
-        holds = sympy.Piecewise((1, within), (0, True))
-        slipping = f.stuck < HALF
-        # direction after a lock attempt: the side the hold torque pushes to, if it cannot hold
-        if f.backward is None:
-            pushed = sympy.Integer(1)
+        if f.forward is None:  # a freewheel
+            within = f.backward <= f.hold
+            pushed = sympy.Integer(-1)
         else:
+            within = sympy.And(f.backward <= f.hold, f.hold <= f.forward)
             pushed = sympy.Piecewise((1, f.hold > f.forward), (-1, f.hold < f.backward), (f.direction, True))
+        holds = sympy.Piecewise((1, within), (0, True))
+        slipping, stuck = f.stuck < HALF, f.stuck > HALF
         events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, 1, slipping,
                                 ((f.stuck, holds), (f.direction, pushed))))
-        stuck = f.stuck > HALF
-        events.append(EventCode(f"{f.name}.unlock_forward", f.hold - f.forward, 1, stuck,
-                                ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(1)))))
-        if f.backward is not None:
-            events.append(EventCode(f"{f.name}.unlock_backward", f.backward - f.hold, 1, stuck,
-                                    ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(-1)))))
+        if f.forward is not None:
+            events.append(EventCode(f"{f.name}.unlock_forward", f.hold - f.forward, 1, stuck,
+                                    ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(1)))))
+        events.append(EventCode(f"{f.name}.unlock_backward", f.backward - f.hold, 1, stuck,
+                                ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(-1)))))
         at_rest = sympy.Eq(f.flow, 0)
         start_stuck = sympy.Piecewise((holds, at_rest), (0, True))
-        start_direction = sympy.Piecewise((1, f.flow > 0), (-1, f.flow < 0), (pushed, True))
+        start_direction = sympy.Piecewise((-1, f.flow < 0), (1, f.flow > 0), (pushed, True)) \
+            if f.forward is not None else sympy.Integer(-1)
         events.append(EventCode(f"{f.name}.start", sympy.Integer(0), 0, None,
                                 ((f.stuck, start_stuck), (f.direction, start_direction)), initial=True))
     return events

@@ -10,6 +10,7 @@ its own feedback to A, and the input perturbation adds on top of it.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,6 +20,7 @@ from scipy.optimize import root
 from powerbond.errors import SimulationError
 
 from .jacobian import partial
+from .lookup import TABLE_FUNCTIONS, input_offset_name, numeric_tables, table_offset_name
 from .program import Assign, ImplicitBlock
 from .system import Equations
 
@@ -49,21 +51,32 @@ class LinearModel:
         }
 
 
-def _number(expr: sympy.Expr, values: dict) -> float:
+def _number(expr: sympy.Expr, values: dict, tables: dict) -> float:
+    """``expr`` at the point ``values``; table calls evaluated from ``tables`` (offset symbol → Table)."""
     value = expr.xreplace(values)
+    if tables and value.has(*TABLE_FUNCTIONS.values()):
+        value = numeric_tables(value, tables)
     try:
         return float(value)
     except TypeError:
         return float(sympy.N(value))
 
 
-def linearize(equations: Equations, parameters: dict[str, float], state: np.ndarray, *, time: float = 0.0) -> LinearModel:
+def linearize(equations: Equations, parameters: dict[str, float], state: np.ndarray, *, time: float = 0.0,
+              tables: dict | None = None) -> LinearModel:
+    """A, B, C, D at ``state``; ``parameters`` holds every run-time value (discrete variables too)
+    and ``tables`` the tables and inputs by name."""
     program = equations.program
     inputs = equations.form.inputs
     input_index = {symbol: k for k, symbol in enumerate(inputs.values())}
     n, m = len(program.states), len(inputs)
     values: dict[sympy.Symbol, sympy.Float] = {program.time: sympy.Float(time)}
-    values.update({symbol: sympy.Float(parameters[name]) for name, symbol in zip(program.parameter_names, program.parameters)})
+    offsets = {**{table_offset_name(n): t for n, t in (tables or {}).items()},
+               **{input_offset_name(n): t for n, t in (tables or {}).items()}}
+    values.update({symbol: sympy.Float(parameters[name]) for name, symbol in zip(program.parameter_names, program.parameters)
+                   if name not in offsets})
+    number = functools.partial(_number, tables={symbol: offsets[name] for name, symbol in
+                                                zip(program.parameter_names, program.parameters) if name in offsets})
     values.update({symbol: sympy.Float(float(x)) for symbol, x in zip(program.states, state)})
     grads: dict[sympy.Symbol, np.ndarray] = {}
     for j, symbol in enumerate(program.states):
@@ -74,18 +87,18 @@ def linearize(equations: Equations, parameters: dict[str, float], state: np.ndar
         point = values if extra is None else {**values, **extra}
         for symbol in expr.free_symbols:
             if symbol in grads:
-                total += _number(partial(expr, symbol), point) * grads[symbol]
+                total += number(partial(expr, symbol), point) * grads[symbol]
         return total
 
     for step in program.steps:
         if isinstance(step, Assign):
-            values[step.target] = sympy.Float(_number(step.expr, values))
+            values[step.target] = sympy.Float(number(step.expr, values))
             grad = gradient(step.expr)
             if step.target in input_index:
                 grad = grad + np.eye(n + m)[n + input_index[step.target]]
             grads[step.target] = grad
         else:
-            _block(step, values, grads, gradient)
+            _block(step, values, grads, gradient, number)
     derivative_rows = [gradient(expr) for expr in program.derivatives]
     one_ports = [name for name, e in equations.graph.elements.items() if e.kind.is_one_port]
     output_names = tuple(f"{name}.{v}" for name in one_ports for v in ("e", "f"))
@@ -115,7 +128,7 @@ def _scalar_root(function, label: str) -> float:
     raise SimulationError(f"cannot solve the implicit equations of {label} at the operating point")
 
 
-def _block(block: ImplicitBlock, values: dict, grads: dict, gradient) -> None:
+def _block(block: ImplicitBlock, values: dict, grads: dict, gradient, _number) -> None:
     """Solve the block at the point, then differentiate it implicitly."""
     resolved: dict = {}
     for inner in block.inner:

@@ -58,6 +58,22 @@ _CLASSES = {cls.__name__: cls for cls in (Lookup1, Slope1, Lookup2, Lookup2DU, L
 TABLE_FUNCTIONS = dict(_CLASSES)
 
 
+#: Derivative orders of each table function, per table argument.
+ORDERS = {"Lookup1": (0,), "Slope1": (1,), "Lookup2": (0, 0), "Lookup2DU": (1, 0), "Lookup2DW": (0, 1),
+          "Lookup2DUW": (1, 1)}
+
+
+def numeric_tables(expr: sympy.Basic, tables: dict) -> sympy.Basic:
+    """``expr`` with every table call whose arguments are numbers replaced by its value;
+    ``tables`` maps each offset symbol to its :class:`~powerbond.graph.Table`."""
+    def value(call):
+        *arguments, offset = call.args
+        table = tables[offset]
+        return sympy.Float(table.partial(*[float(a) for a in arguments], orders=ORDERS[type(call).__name__]))
+
+    return expr.replace(lambda e: isinstance(e, _TableFunction) and all(a.is_number for a in e.args[:-1]), value)
+
+
 def table_offset_name(name: str) -> str:
     """The parameter name that holds table ``name``'s data offset (cannot clash with a model name)."""
     return f"table:{name}"

@@ -76,21 +76,33 @@ class Table:
 
     def __call__(self, *args: float) -> float:
         """The interpolated value (a reference implementation, for checks)."""
+        return self.partial(*args)
+
+    def partial(self, *args: float, orders: tuple[int, ...] | None = None) -> float:
+        """The value, or with ``orders`` (0 or 1 per argument) a partial derivative: the cell's
+        slope, 0 beyond the ends of an axis."""
         if len(args) != self.dims:
             raise TypeError(f"table '{self.name}' takes {self.dims} argument(s), got {len(args)}")
-        cells = [_cell(axis, float(a)) for axis, a in zip(self.axes, args)]
-        if self.dims == 1:
-            (i, s), = cells
-            return (1 - s) * self.values[i] + s * self.values[i + 1]
-        (i, s), (j, r) = cells
-        n = self.shape[1]
+        orders = orders or (0,) * self.dims
+        weights = []
+        for axis, a, order in zip(self.axes, args, orders):
+            i, s, inside = _cell(axis, float(a))
+            width = axis[i + 1] - axis[i]
+            weights.append((i, (1 - s, s) if order == 0 else ((-1 / width, 1 / width) if inside else (0.0, 0.0))))
         v = self.values
-        return ((1 - s) * ((1 - r) * v[i * n + j] + r * v[i * n + j + 1])
-                + s * ((1 - r) * v[(i + 1) * n + j] + r * v[(i + 1) * n + j + 1]))
+        if self.dims == 1:
+            (i, (w0, w1)), = weights
+            return w0 * v[i] + w1 * v[i + 1]
+        (i, (a0, a1)), (j, (b0, b1)) = weights
+        n = self.shape[1]
+        return (a0 * (b0 * v[i * n + j] + b1 * v[i * n + j + 1])
+                + a1 * (b0 * v[(i + 1) * n + j] + b1 * v[(i + 1) * n + j + 1]))
 
 
-def _cell(axis: tuple[float, ...], u: float) -> tuple[int, float]:
-    """(i, s): ``u`` clamped lies at ``axis[i] + s (axis[i+1] - axis[i])``, 0 <= s <= 1."""
+def _cell(axis: tuple[float, ...], u: float) -> tuple[int, float, bool]:
+    """(i, s, inside): ``u`` clamped lies at ``axis[i] + s (axis[i+1] - axis[i])``, 0 <= s <= 1;
+    ``inside`` is False beyond the ends (where the table is flat)."""
+    inside = axis[0] <= u < axis[-1]
     u = min(max(u, axis[0]), axis[-1])
     i = min(max(bisect_right(axis, u) - 1, 0), len(axis) - 2)
-    return i, (u - axis[i]) / (axis[i + 1] - axis[i])
+    return i, (u - axis[i]) / (axis[i + 1] - axis[i]), inside

@@ -117,8 +117,7 @@ class Model:
 
     def runtime_parameters(self, system, values: dict[str, float],
                            inputs: dict[str, Table] | None = None) -> np.ndarray:
-        """The compiled system's parameter vector: parameters, discrete variables' initial values
-        (friction elements start slipping forward; their start event decides), tables' data."""
+        """The compiled system's parameter vector: parameters, discrete variables, tables' data."""
         inputs = dict(inputs or {})
         unknown = [name for name in inputs if name not in self.graph.inputs]
         if unknown:
@@ -129,6 +128,14 @@ class Model:
                     for name, table in inputs.items() for message in table.problems()]
         if problems:
             raise ModelError(problems)
+        from powerbond.codegen.data import pack_parameters
+
+        return pack_parameters(system.parameter_names, self.runtime_values(values), self.graph.tables,
+                               {**self.graph.inputs, **inputs})
+
+    def runtime_values(self, values: dict[str, float]) -> dict[str, float]:
+        """The parameter values with the discrete variables' initial values (friction elements
+        start slipping forward; their start event decides)."""
         every = dict(values)
         for name, variable in self.graph.discrete.items():
             try:
@@ -139,9 +146,7 @@ class Model:
         for name, element in self.graph.elements.items():
             if is_friction(element):
                 every[f"{name}.stuck"], every[f"{name}.direction"] = 0.0, 1.0
-        from powerbond.codegen.data import pack_parameters
-
-        return pack_parameters(system.parameter_names, every, self.graph.tables, {**self.graph.inputs, **inputs})
+        return every
 
     # -- simulation -----------------------------------------------------------------------------
     def simulate(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
@@ -197,17 +202,18 @@ class Model:
                       success=run.success, message=run.message, signal_names=tuple(signals), events=run.events)
 
     def linearize(self, *, params: dict[str, float] | None = None, at: dict[str, float] | None = None, t: float = 0.0):
-        """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``)."""
+        """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``);
+        discrete variables at their initial values, friction elements slipping."""
         from powerbond.equations.linearize import linearize
 
-        values = self.parameter_values(params)
+        values = self.runtime_values(self.parameter_values(params))
         names = self.equations().state_names
         x = self.initial_state(names, values)
         for name, value in (at or {}).items():
             if name not in names:
                 raise ModelError(Problem(f"no such state (states: {', '.join(names)})", f"operating point '{name}'"))
             x[names.index(name)] = float(value)
-        return linearize(self.equations(), values, x, time=t)
+        return linearize(self.equations(), values, x, time=t, tables={**self.graph.tables, **self.graph.inputs})
 
 
 def load(path: str | Path) -> Model:
