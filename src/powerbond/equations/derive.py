@@ -151,7 +151,7 @@ class CausalForm:
                 if used in names:
                     return names[used]
             if used in self.graph.inputs:
-                return Lookup1(self.time, self.offsets[input_offset_name(used)])
+                return self.input_value(used)
             owner, _, variable = used.rpartition(".")
             return self.reference(owner, variable)
 
@@ -160,6 +160,10 @@ class CausalForm:
             return convert(expr, symbol_for, functions=self._table_calls())
         except (ValueError, TypeError) as error:
             raise ModelError(Problem(f"cannot use this expression: {error}", where, line)) from None
+
+    def input_value(self, name: str) -> sympy.Expr:
+        """Input ``name`` at time t: its table looked up at ``t``."""
+        return Lookup1(self.time, self.offsets[input_offset_name(name)])
 
     def _table_calls(self) -> dict:
         calls = {}

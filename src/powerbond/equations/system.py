@@ -193,11 +193,12 @@ NEAR_HOPS = 3
 
 
 def _outputs(graph: BondGraph, form: CausalForm) -> list[Output]:
-    """Computed signals: dependent storage values, signals, discrete variables, friction holds,
+    """Computed signals: dependent storage values, signals, inputs, discrete variables, friction holds,
     one-port e and f, and the e and f of the bonds that join no one-port element. Powers and the
     other bonds' variables follow from these (``Result``), so nothing is computed twice."""
     outputs = [Output(str(s.symbol), s.symbol) for s in form.storage.values() if not s.integral]
     outputs += [Output(name, form.signals[name]) for name in graph.signals if name not in form.signal_rates]
+    outputs += [Output(name, form.input_value(name)) for name in graph.inputs]
     outputs += [Output(name, symbol) for name, symbol in form.discrete.items()]
     outputs += [Output(str(f.hold), f.hold) for f in form.friction.values()]
     for name, element in graph.elements.items():

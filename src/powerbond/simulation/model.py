@@ -191,7 +191,7 @@ class Model:
             ends = [end for end in (bond.head, bond.tail) if end in signs]
             if ends:
                 aliases[bond.index + 1] = ends[0]
-        signals = list(self.graph.signals) + list(self.graph.discrete)
+        signals = list(self.graph.signals) + list(self.graph.inputs) + list(self.graph.discrete)
         for name, element in self.graph.elements.items():
             if is_friction(element):
                 signals += [f"{name}.stuck", f"{name}.direction", f"{name}.hold"]
