@@ -1,4 +1,4 @@
-# expect: line 14: port 'strut.top' (translational): is connected 2 times (bond 6 [strut.top, body_v], bond 7 [strut.top, body_v]): a port takes exactly one bond
+# expect: line 14: port 'strut.top' (translational): is connected 2 times (bond 2 [strut.top, body_v], bond 3 [strut.top, body_v]): a port takes exactly one bond
 name: quarter
 parameters:
   m: 250         # body mass [kg]

@@ -1,4 +1,4 @@
-# expect: line 12: bond 5 [road, strut.bttom]: 'bttom' is not a port of submodel instance 'strut' (its ports: bottom, top)
+# expect: line 12: bond 1 [road, strut.bttom]: 'bttom' is not a port of submodel instance 'strut' (its ports: bottom, top)
 name: quarter
 parameters:
   m: 250         # body mass [kg]

@@ -1,21 +1,30 @@
-"""Fixed-step loops of the Python backend, mirroring ``pb_integrate`` in ``runtime.c``.
+"""Fixed-step loops of the Python backend, mirroring ``pb_integrate`` in ``runtime.c`` line by line.
 
 Between consecutive stops ``ta < tb``: ``n = ceil(len/dt - 1e-9)`` equal steps; inside a step from
 ``a`` to ``b`` the right-hand side sees time clamped to ``[nextafter(a, +inf), nextafter(b, -inf)]``.
 
 * RK4: ``x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4)``;
-* semi-implicit Euler: ``x+ = x + h (I - h J(t, x))^-1 f(t, x)``.
+* semi-implicit Euler: ``x+ = x + h (I - h J(t, x))^-1 f(t, x)`` (the LU of ``pb_lu``).
+
+Events (``pb_advance``): the initial events fire in order at the start. Event k fires when its
+condition crosses zero in its direction within a step while its guard holds at the step's start
+and at the crossing; the crossing is located by regula falsi (Illinois) on the time, each trial a
+fresh step from the step's start, the step then ends at the bracket's far side, the events fire in
+declaration order and the step goes on from there. More than ``ZENO_LIMIT`` firings in a row
+without time advancing give ``ERR_ZENO``.
 """
 
 from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from powerbond.codegen.compiled import ERR_METHOD, ERR_NONFINITE, ERR_SINGULAR
+from powerbond.codegen.compiled import ERR_METHOD, ERR_NONFINITE, ERR_SINGULAR, ERR_ZENO, INITIAL
+from powerbond.codegen.pyruntime import _lu, _lu_solve
 
 STATE_LIMIT = 1e150
+ZENO_LIMIT = 100
+#: Events closer than this (relative) time do not advance time (PB_EVENT_STALL in runtime.c).
+EVENT_STALL = 2e-13
 
 
 def _finite(x) -> bool:
@@ -23,7 +32,7 @@ def _finite(x) -> bool:
 
 
 def _step(mod, method, ta, tb, x, p, work):
-    """One step; returns ``(status, new_x)``."""
+    """One step (``pb_step``); returns ``(status, new_x)`` (``x`` itself is never changed)."""
     h = tb - ta
     lo, hi = math.nextafter(ta, math.inf), math.nextafter(tb, -math.inf)
     if lo > hi:
@@ -50,13 +59,15 @@ def _step(mod, method, ta, tb, x, p, work):
         J, s = mod.jac_array(lo, x, p, work)
         if s:
             return s, x
-        A = np.eye(len(x)) - h * J
-        try:
-            with np.errstate(all="ignore"):
-                z = np.linalg.solve(A, np.asarray(f, dtype=float))
-        except np.linalg.LinAlgError:
+        n = len(x)
+        A = [[-h * float(v) for v in row] for row in J.tolist()] if n else []
+        for i in range(n):
+            A[i][i] += 1.0
+        piv = _lu(A, 0.0)
+        if piv is None:
             return ERR_SINGULAR, x
-        xn = [xi + h * zi for xi, zi in zip(x, z.tolist())]
+        z = _lu_solve(A, piv, [float(v) for v in f])
+        xn = [xi + h * zi for xi, zi in zip(x, z)]
     else:
         return ERR_METHOD, x
     if not _finite(xn):
@@ -64,10 +75,152 @@ def _step(mod, method, ta, tb, x, p, work):
     return 0, xn
 
 
-def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x, out_y):
-    """Same contract as ``pb_integrate``: returns ``(status, n_written, fail_t)``; ``x_arr`` ends at the last good state."""
+def _crossed(direction, ga, gb) -> bool:
+    if direction == 1:
+        return ga < 0.0 and gb >= 0.0
+    if direction == -1:
+        return ga > 0.0 and gb <= 0.0
+    if direction == 0:
+        return (ga < 0.0 and gb >= 0.0) or (ga > 0.0 and gb <= 0.0)
+    return False
+
+
+class _Events:
+    """The event machinery of one run (``pb_armed``, ``pb_locate``, ``pb_advance``, the log)."""
+
+    def __init__(self, mod, method, p, work, log_t, log_k):
+        self.mod, self.method, self.p, self.work = mod, method, p, work
+        self.directions = mod.directions
+        self.n, self.nea = mod.n_events, mod.nea
+        self.log_t, self.log_k, self.cap, self.count = log_t, log_k, len(log_t), 0
+
+    def record(self, t, k) -> None:
+        if self.count < self.cap:
+            self.log_t[self.count] = t
+            self.log_k[self.count] = k
+        self.count += 1
+
+    def armed(self, k, ga, gb) -> bool:
+        d = self.directions[k]
+        return d != INITIAL and ga[self.nea + k] != 0.0 and _crossed(d, ga[k], gb[k])
+
+    def start(self, t0, x):
+        """The initial events, in order, at ``t0``; then ``(status, g)`` there (``pb_start_events``)."""
+        mod, p, work = self.mod, self.p, self.work
+        for k in range(self.n):
+            if self.directions[k] != INITIAL:
+                continue
+            rc = mod.apply_list(k, t0, x, p, work)
+            if rc:
+                return rc, None
+            self.record(t0, k)
+        if not self.n:
+            return 0, [0.0] * (2 * self.nea)
+        g, rc = mod.events_list(t0, x, p, work)
+        return rc, g
+
+    def locate(self, k, a, xa, glo, hi, ghi):
+        """``(status, t)``: the crossing of event k in (a, hi], the far side of a bracket of width
+        <= 1e-13 max(1, |t|)."""
+        mod, p, work, direction = self.mod, self.p, self.work, self.directions[k]
+        lo, side, it = a, 0, 0
+        while it < 200 and hi - lo > 1e-13 * _fmax(1.0, abs(hi)):
+            it += 1
+            try:
+                tm = hi - ghi * (hi - lo) / (ghi - glo)
+            except ZeroDivisionError:
+                tm = math.nan
+            if not (tm > lo and tm < hi):
+                tm = 0.5 * (lo + hi)
+            rc, xt = _step(mod, self.method, a, tm, xa, p, work)
+            if rc:
+                return rc, hi
+            gt, rc = mod.events_list(tm, xt, p, work)
+            if rc:
+                return rc, hi
+            gm = gt[k]
+            if _crossed(direction, glo, gm):
+                hi, ghi = tm, gm
+                if side == -1:
+                    glo *= 0.5
+                side = -1
+            else:
+                lo, glo = tm, gm
+                if side == 1:
+                    ghi *= 0.5
+                side = 1
+        return 0, hi
+
+    def advance(self, ta, tb, x, g):
+        """Advance the list ``x`` from ``ta`` to ``tb`` in place, handling the events inside; ``g``
+        (updated in place) holds the event functions at ``(ta, x)``. Returns the status."""
+        mod, method, p, work = self.mod, self.method, self.p, self.work
+        if self.n == 0:
+            rc, xn = _step(mod, method, ta, tb, x, p, work)
+            if not rc:
+                x[:] = xn
+            return rc
+        stalled = 0
+        a = ta
+        while a < tb:
+            xa = list(x)
+            rc, xn = _step(mod, method, a, tb, x, p, work)
+            if rc:
+                return rc
+            x[:] = xn
+            gb, rc = mod.events_list(tb, x, p, work)
+            if rc:
+                return rc
+            t_hit = tb
+            for k in range(self.n):
+                if not self.armed(k, g, gb):
+                    continue
+                rc, tk = self.locate(k, a, xa, g[k], tb, gb[k])
+                if rc:
+                    return rc
+                if tk < t_hit:
+                    t_hit = tk
+            if t_hit < tb:  # an event before tb: step again, to the crossing
+                x[:] = xa
+                rc, xn = _step(mod, method, a, t_hit, x, p, work)
+                if rc:
+                    return rc
+                x[:] = xn
+                gb, rc = mod.events_list(t_hit, x, p, work)
+                if rc:
+                    return rc
+            fired = [k for k in range(self.n) if self.armed(k, g, gb) and gb[self.nea + k] != 0.0]
+            for k in fired:
+                rc = mod.apply_list(k, t_hit, x, p, work)
+                if rc:
+                    return rc
+                if not _finite(x):
+                    return ERR_NONFINITE
+                self.record(t_hit, k)
+            if fired:
+                gb, rc = mod.events_list(t_hit, x, p, work)
+                if rc:
+                    return rc
+                stalled = 0 if t_hit - a > EVENT_STALL * max(1.0, abs(t_hit)) else stalled + 1
+                if stalled > ZENO_LIMIT:
+                    return ERR_ZENO
+            g[:] = gb
+            a = t_hit
+        return 0
+
+
+def _fmax(a, b):
+    return b if a != a else (a if b != b else (a if a > b else b))
+
+
+def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x, out_y, log_t, log_k):
+    """Same contract as ``pb_integrate``: returns ``(status, n_written, fail_t, n_log)``; ``x_arr``
+    ends at the last good state, ``p_arr`` holds the discrete variables as the events left them and
+    the events are logged in ``log_t``/``log_k`` (up to their length; ``n_log`` counts them all)."""
     x, p, work = x_arr.tolist(), p_arr.tolist(), work_arr.tolist()
     stops = stops.tolist()
+    flags = flags.tolist()
+    events = _Events(mod, code, p, work, log_t, log_k)
     k, status = 0, 0
     fail_t = stops[0] if stops else 0.0
 
@@ -82,15 +235,16 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
 
     try:
         if not stops:
-            return 0, 0, 0.0
+            return 0, 0, 0.0, 0
         if code not in (0, 1):
-            status = ERR_METHOD
-            return status, 0, fail_t
+            return ERR_METHOD, 0, fail_t, 0
         if not _finite(x):
-            status = ERR_NONFINITE
-            return status, 0, fail_t
+            return ERR_NONFINITE, 0, fail_t, 0
+        status, g = events.start(stops[0], x)
+        if status:
+            return status, k, fail_t, events.count
         if flags[0] and (status := row(stops[0])):
-            return status, k, fail_t
+            return status, k, fail_t, events.count
         for s in range(len(stops) - 1):
             ta, tb = stops[s], stops[s + 1]
             length = tb - ta
@@ -99,14 +253,14 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
                 for i in range(n):
                     a = ta + length * (i / n)
                     b = tb if i + 1 == n else ta + length * ((i + 1) / n)
-                    status, x = _step(mod, code, a, b, x, p, work)
+                    status = events.advance(a, b, x, g)
                     if status:
-                        fail_t = a
-                        return status, k, fail_t
+                        return status, k, a, events.count
             fail_t = tb
             if flags[s + 1] and (status := row(tb)):
-                return status, k, fail_t
-        return 0, k, fail_t
+                return status, k, fail_t, events.count
+        return 0, k, fail_t, events.count
     finally:
         x_arr[:] = x
+        p_arr[:] = p
         work_arr[:] = work

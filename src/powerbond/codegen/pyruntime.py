@@ -1,5 +1,6 @@
-"""Runtime of the Python backend (no sympy): helpers the generated source calls, damped Newton for
-implicit blocks, finite-difference jacobian and the fixed-step loops (RK4, semi-implicit Euler).
+"""Runtime of the Python backend (no sympy): helpers the generated source calls (table lookups
+included), damped Newton for implicit blocks, finite-difference jacobian, the events and the
+fixed-step loops with event location (RK4, semi-implicit Euler; in ``pyfixed``).
 
 It mirrors ``runtime.c`` step for step so both backends give the same trajectories. Arithmetic
 exceptions of the generated code (``math.sqrt(-1)``, overflow, division by zero) become NaN results,
@@ -12,7 +13,7 @@ import math
 
 import numpy as np
 
-from powerbond.codegen.compiled import ERR_METHOD, ERR_NONFINITE, ERR_SINGULAR
+from powerbond.codegen.compiled import ERR_METHOD, ERR_NONFINITE, ERR_SINGULAR, ERR_ZENO
 
 NAN, INF = math.nan, math.inf
 STATE_LIMIT = 1e150
@@ -64,6 +65,89 @@ def _xor(*conditions):
     return sum(1 for c in conditions if c) % 2 == 1
 
 
+# ---- tables (data at p[off], see codegen/data.py), as runtime.c ---------------------------------
+def _cell(p, start, n, u):
+    """``(i, s, inside)`` of ``u`` on the axis ``p[start:start + n]`` (``pb_cell``). NaN gives
+    ``s = NaN`` in cell 0, counted inside: values are NaN, a slope is that of cell 0 (as in C)."""
+    if u != u:
+        return 0, u, True
+    first = p[start]
+    if u <= first:
+        return 0, 0.0, u == first
+    if u >= p[start + n - 1]:
+        return n - 2, 1.0, False
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if p[start + mid] <= u:
+            lo = mid
+        else:
+            hi = mid
+    a = p[start + lo]
+    return lo, (u - a) / (p[start + lo + 1] - a), True
+
+
+def pb_lookup1(p, off, u):
+    """1-D table at ``p[off]`` (``n, x[n], v[n]``): linear in a cell, clamped at the ends."""
+    o = int(off)
+    n = int(p[o])
+    i, s, _ = _cell(p, o + 1, n, u)
+    vi = p[o + 1 + n + i]
+    return vi + s * (p[o + 2 + n + i] - vi)
+
+
+def pb_slope1(p, off, u):
+    """d lookup1/du: the cell's slope, 0 outside the axis."""
+    o = int(off)
+    n = int(p[o])
+    i, _, inside = _cell(p, o + 1, n, u)
+    if u != u:
+        return u
+    if not inside:
+        return 0.0
+    v = o + 1 + n + i
+    return (p[v + 1] - p[v]) / (p[o + 2 + i] - p[o + 1 + i])
+
+
+def _table2(p, off, u, w, which):
+    """2-D table at ``p[off]`` (``nx, ny, x, y, v`` row-major); which: 0 value, 1 d/du, 2 d/dw, 3 d2/dudw."""
+    o = int(off)
+    nx, ny = int(p[o]), int(p[o + 1])
+    xs = o + 2
+    ys = xs + nx
+    vs = ys + ny
+    i, s, in_u = _cell(p, xs, nx, u)
+    j, r, in_w = _cell(p, ys, ny, w)
+    v00, v01 = p[vs + i * ny + j], p[vs + i * ny + j + 1]
+    v10, v11 = p[vs + (i + 1) * ny + j], p[vs + (i + 1) * ny + j + 1]
+    dx, dy = p[xs + i + 1] - p[xs + i], p[ys + j + 1] - p[ys + j]
+    if which == 0:
+        return (1.0 - s) * ((1.0 - r) * v00 + r * v01) + s * ((1.0 - r) * v10 + r * v11)
+    if u != u or w != w:
+        return u + w
+    if which == 1:
+        return ((1.0 - r) * (v10 - v00) + r * (v11 - v01)) / dx if in_u else 0.0
+    if which == 2:
+        return ((1.0 - s) * (v01 - v00) + s * (v11 - v10)) / dy if in_w else 0.0
+    return (v11 - v10 - v01 + v00) / (dx * dy) if in_u and in_w else 0.0
+
+
+def pb_lookup2(p, off, u, w):
+    return _table2(p, off, u, w, 0)
+
+
+def pb_lookup2_du(p, off, u, w):
+    return _table2(p, off, u, w, 1)
+
+
+def pb_lookup2_dw(p, off, u, w):
+    return _table2(p, off, u, w, 2)
+
+
+def pb_lookup2_duw(p, off, u, w):
+    return _table2(p, off, u, w, 3)
+
+
 def _norm(r):
     return math.sqrt(sum(v * v for v in r))
 
@@ -76,33 +160,45 @@ def _eval(f, ctx, u, want_jac):
 
 
 def _lu(A, reg):
-    """In-place LU with partial pivoting of a list-of-lists; pivots below ``reg`` become ±reg."""
+    """In-place LU with partial pivoting of a list-of-lists, as ``pb_lu``: the pivot row is the first
+    with the strictly largest magnitude; a pivot with ``|pivot| <= reg`` becomes ±reg when reg > 0,
+    and with ``reg <= 0`` an exactly zero (or NaN) pivot returns ``None`` (singular)."""
     n = len(A)
     piv = list(range(n))
     for k in range(n):
-        r = max(range(k, n), key=lambda i: abs(A[i][k]))
-        if abs(A[r][k]) <= abs(A[k][k]):
-            r = k
+        r = k
+        best = abs(A[k][k])
+        for i in range(k + 1, n):
+            v = abs(A[i][k])
+            if v > best:
+                best, r = v, i
         piv[k] = r
-        A[k], A[r] = A[r], A[k]
+        if r != k:
+            A[k], A[r] = A[r], A[k]
         d = A[k][k]
         if not abs(d) > reg:
+            if reg <= 0.0:
+                return None
             d = A[k][k] = -reg if d < 0.0 else reg
+        rowk = A[k]
         for i in range(k + 1, n):
-            m = A[i][k] / d
-            A[i][k] = m
+            rowi = A[i]
+            m = rowi[k] / d
+            rowi[k] = m
             if m != 0.0:
-                rowi, rowk = A[i], A[k]
                 for j in range(k + 1, n):
                     rowi[j] -= m * rowk[j]
     return piv
 
 
 def _lu_solve(LU, piv, b):
+    """Solve (LU) z = b in place, as ``pb_lu_solve``: every row swap first (the factors' rows were
+    swapped whole), then forward and back substitution."""
     n = len(b)
     for k in range(n):
         if piv[k] != k:
             b[k], b[piv[k]] = b[piv[k]], b[k]
+    for k in range(n):
         for i in range(k + 1, n):
             b[i] -= LU[i][k] * b[k]
     for k in range(n - 1, -1, -1):
@@ -212,7 +308,8 @@ def _newton_damped(f, ctx, u):
 
 NAMESPACE = {"math": math, "nan": NAN, "inf": INF, "_sign": _sign, "_mod": _mod, "_pow": _pow, "_fmin": _fmin,
              "_fmax": _fmax, "_floor": _floor, "_ceil": _ceil, "_heaviside": _heaviside, "_xor": _xor,
-             "_newton": _newton}
+             "_newton": _newton, "pb_lookup1": pb_lookup1, "pb_slope1": pb_slope1, "pb_lookup2": pb_lookup2,
+             "pb_lookup2_du": pb_lookup2_du, "pb_lookup2_dw": pb_lookup2_dw, "pb_lookup2_duw": pb_lookup2_duw}
 
 
 class PythonModule:
@@ -224,7 +321,13 @@ class PythonModule:
         exec(code, namespace)  # safe: generated from validated expression trees, no user text
         self._rhs, self._out, self._jac = namespace["rhs"], namespace["outputs"], namespace["jacobian"]
         self._bp = namespace["breakpoints"]
+        self._events, self._apply = namespace["events"], namespace["event_apply"]
+        self._fail = namespace["event_fail"]
         self.nx, self.ny = int(meta["n_states"]), int(meta["n_outputs"])
+        #: pb_event_direction: +1 rising, -1 falling, 0 both, 2 (INITIAL) applied once at the start
+        self.directions = tuple(int(d) for d in namespace["EVENT_DIRECTIONS"])
+        self.n_events = len(self.directions)
+        self.nea = max(self.n_events, 1)
 
     # list-level calls (work is a list, updated in place)
     def rhs_list(self, t, x, p, work):
@@ -242,6 +345,23 @@ class PythonModule:
         except ARITH_ERRORS:
             return [NAN] * self.ny, 0
         return y, status
+
+    def events_list(self, t, x, p, work):
+        """``(g, status)``: conditions ``g[:n]`` and guards ``g[NEA:NEA + n]`` (NaN after an arithmetic error)."""
+        g = [0.0] * (2 * self.nea)
+        try:
+            status = self._events(t, x, p, g, work)
+        except ARITH_ERRORS:
+            return [NAN] * (2 * self.nea), 0
+        return g, status
+
+    def apply_list(self, k, t, x, p, work):
+        """Event ``k``'s assignments on the lists ``x`` and ``p`` (its targets NaN after an arithmetic error)."""
+        try:
+            return self._apply(k, t, x, p, work)
+        except ARITH_ERRORS:
+            self._fail(k, x, p)
+            return 0
 
     def jac_array(self, t, x, p, work):
         n = self.nx
@@ -293,10 +413,29 @@ class PythonModule:
         out[:n] = vals[:n]
         return n
 
-    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y):
+    def events(self, t, x, p, g, work):
+        w = work.tolist()
+        vals, status = self.events_list(t, x.tolist(), p.tolist(), w)
+        n = min(len(g), len(vals))
+        g[:n] = vals[:n]
+        work[:] = w
+        return status
+
+    def event_apply(self, k, t, x, p, work):
+        """In place on the float64 arrays ``x`` and ``p`` (as ``pb_event_apply``)."""
+        xl, pl, w = x.tolist(), p.tolist(), work.tolist()
+        status = self.apply_list(int(k), t, xl, pl, w)
+        x[:] = xl
+        p[:] = pl
+        work[:] = w
+        return status
+
+    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y, log_t, log_k):
+        """``pb_integrate``: returns ``(status, n_written, fail_t, n_log)``; ``x`` and ``p`` change in place."""
         from powerbond.codegen.pyfixed import integrate_python
 
-        return integrate_python(self, code, stops, flags, dt, x, p, work, out_x, out_y)
+        return integrate_python(self, code, stops, flags, dt, x, p, work, out_x, out_y, log_t, log_k)
 
 
-__all__ = ["PythonModule", "ERR_METHOD", "ERR_NONFINITE", "ERR_SINGULAR", "STATE_LIMIT"]
+__all__ = ["PythonModule", "ERR_METHOD", "ERR_NONFINITE", "ERR_SINGULAR", "ERR_ZENO", "STATE_LIMIT", "pb_lookup1",
+           "pb_slope1", "pb_lookup2", "pb_lookup2_du", "pb_lookup2_dw", "pb_lookup2_duw"]

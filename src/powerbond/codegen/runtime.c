@@ -17,6 +17,8 @@
 #define PB_ERR_METHOD (-4)
 #define PB_ERR_ZENO (-5)
 #define PB_ZENO_LIMIT 100
+/* events firing less than this (relative) time apart do not advance time: 2x the location tolerance */
+#define PB_EVENT_STALL 2e-13
 #define PB_EVENT_INITIAL 2
 #define PB_STATE_LIMIT 1e150
 #define PB_NEWTON_MAXIT 50
@@ -63,6 +65,7 @@ static double pb_slope1(const double *p, double off, double u) {
     const double *x = p + (int)off + 1, *v = x + n;
     double s; int in;
     int i = pb_cell(x, n, u, &s, &in);
+    if (u != u) return u;
     return in ? (v[i + 1] - v[i]) / (x[i + 1] - x[i]) : 0.0;
 }
 
@@ -74,6 +77,7 @@ static double pb_table2(const double *p, double off, double u, double w, int whi
     int i = pb_cell(x, nx, u, &s, &in_u), j = pb_cell(y, ny, w, &r, &in_w);
     double v00 = v[i * ny + j], v01 = v[i * ny + j + 1], v10 = v[(i + 1) * ny + j], v11 = v[(i + 1) * ny + j + 1];
     double dx = x[i + 1] - x[i], dy = y[j + 1] - y[j];
+    if (which != 0 && (u != u || w != w)) return u + w;
     switch (which) {
     case 0: return (1.0 - s) * ((1.0 - r) * v00 + r * v01) + s * ((1.0 - r) * v10 + r * v11);
     case 1: return in_u ? ((1.0 - r) * (v10 - v00) + r * (v11 - v01)) / dx : 0.0;
@@ -115,12 +119,13 @@ static int pb_lu(int n, double *A, int *piv, double reg) {
     return 0;
 }
 
-/* Solve (LU) z = b in place in b. */
+/* Solve (LU) z = b in place in b: every row swap first (pb_lu swaps whole rows, multipliers
+ * included), then forward and back substitution. */
 static void pb_lu_solve(int n, const double *LU, const int *piv, double *b) {
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < n; ++k)
         if (piv[k] != k) { double s = b[k]; b[k] = b[piv[k]]; b[piv[k]] = s; }
+    for (int k = 0; k < n; ++k)
         for (int i = k + 1; i < n; ++i) b[i] -= LU[i * n + k] * b[k];
-    }
     for (int k = n - 1; k >= 0; --k) {
         double s = b[k];
         for (int j = k + 1; j < n; ++j) s -= LU[k * n + j] * b[j];
@@ -360,7 +365,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
         }
         if (n_fired) {
             if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
-            stalled = t_hit > a ? 0 : stalled + 1;
+            stalled = t_hit - a > PB_EVENT_STALL * fmax(1.0, fabs(t_hit)) ? 0 : stalled + 1;
             if (stalled > PB_ZENO_LIMIT) return PB_ERR_ZENO;
         }
         for (int k = 0; k < 2 * PB_NEA; ++k) g[k] = gb[k];

@@ -13,8 +13,8 @@ C                     ``compliance`` (e = q / compliance), ``stiffness`` (e = k�
                       or ``effort``: e(q, …); ``q0``
 R                     ``resistance`` (e = R·f), ``effort``: e(f, …) or ``flow``: f(e, …);
                       ``friction``: T (ideal Coulomb stick–slip, ±T while slipping, any
-                      |e| <= T while stuck) or ``freewheel``: T (one way: e = T while
-                      f > 0, stuck for any e <= T)
+                      |e| <= T while stuck) or ``freewheel``: T (one-way clutch: runs
+                      free backward, f < 0, with e = −T; stuck for any e >= −T)
 TF, MTF               ``ratio`` n: e_in = n·e_out, f_out = n·f_in
 GY, MGY               ``ratio`` r: e_in = r·f_out, e_out = r·f_in
 0, 1                  none

@@ -7,6 +7,7 @@ nothing of files or causality; :meth:`BondGraph.problems` returns every structur
 from __future__ import annotations
 
 import re
+from collections import Counter
 from dataclasses import dataclass, field
 
 from powerbond.errors import ModelError, Problem
@@ -16,8 +17,26 @@ from .elements import LOCAL_NAMES, VARIABLES, Element, Kind, as_expr, is_frictio
 from .signals import Discrete, Event, Signal
 from .tables import Table
 
-NAME_PATTERN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+#: A name: letters, digits and '_', not starting with a digit; the names a submodel instance brings
+#: in are dotted (``front.spring``: docs/submodels.md), each part such a name.
+NAME_PATTERN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
 RESERVED = frozenset({"t", "pi", "e", "f", "p", "q"})
+#: The energy domains a port may belong to; only ports of the same domain are joined.
+DOMAINS = ("rotational", "translational", "hydraulic", "gas", "electrical", "thermal")
+
+
+def is_reserved(name: str) -> bool:
+    """``t pi e f p q``, or a dotted name ending in one (``front.e`` would read as a variable of ``front``)."""
+    return name in RESERVED or name.rpartition(".")[2] in RESERVED
+
+
+@dataclass(frozen=True)
+class Port:
+    """An external port of a submodel: the junction ``element`` that takes the one bond from outside."""
+
+    element: str
+    domain: str
+    line: int | None = None
 
 
 @dataclass(frozen=True)
@@ -57,6 +76,10 @@ class BondGraph:
     signals: dict[str, Signal] = field(default_factory=dict)
     discrete: dict[str, Discrete] = field(default_factory=dict)
     events: dict[str, Event] = field(default_factory=dict)
+    #: Ports by name. A plain name (``top``) is a port of this graph, for a parent to connect when it
+    #: is used as a submodel; ``front.top`` is a port of the instance ``front`` that
+    #: :func:`powerbond.graph.resolve_ports` has not yet joined to its bond (docs/submodels.md).
+    ports: dict[str, Port] = field(default_factory=dict)
     _index: dict[str, list[Bond]] = field(default_factory=dict, init=False, repr=False, compare=False)
     _index_size: int = field(default=-1, init=False, repr=False, compare=False)
 
@@ -110,6 +133,13 @@ class BondGraph:
         self.events[event.name] = event
         return event
 
+    def add_port(self, name: str, element: str, domain: str, *, line: int | None = None) -> Port:
+        """Port ``name`` at the junction ``element``, of ``domain`` (one of :data:`DOMAINS`)."""
+        if name in self.ports:
+            raise ModelError(Problem("declared twice", f"port '{name}'", line))
+        port = self.ports[name] = Port(str(element), str(domain), line)
+        return port
+
     def table_arities(self) -> dict[str, int]:
         """Each table's name and its number of arguments (for :func:`powerbond.expr.check_calls`)."""
         return {name: table.dims for name, table in self.tables.items()}
@@ -151,14 +181,15 @@ class BondGraph:
             where = f"element '{name}'"
             if not NAME_PATTERN.match(name):
                 found.append(Problem("a name is letters, digits and '_', not starting with a digit", where, element.line))
-            if name in RESERVED or name in self.parameters:
+            if is_reserved(name) or name in self.parameters:
                 found.append(Problem(f"the name '{name}' is reserved or also a parameter", where, element.line))
             found += [Problem(message, where, element.line) for message in element.problems()]
         for name, line in ((n, self.parameter_lines.get(n)) for n in self.parameters):
-            if not NAME_PATTERN.match(name) or name in RESERVED:
+            if not NAME_PATTERN.match(name) or is_reserved(name):
                 found.append(Problem("not a valid parameter name (t, pi, e, f, p, q are reserved)", f"parameter '{name}'", line))
         found += self._bond_problems()
         found += self._port_problems()
+        found += self._external_port_problems()
         found += self._name_problems()
         found += self._namespace_problems()
         found += self._signal_problems()
@@ -174,7 +205,10 @@ class BondGraph:
         found = []
         for bond in self.bonds:
             for end in (bond.tail, bond.head):
-                if end not in self.elements:
+                if end in self.ports and "." in end:
+                    found.append(Problem(f"'{end}' is a port of a submodel instance: resolve_ports(graph) joins it",
+                                         str(bond), bond.line))
+                elif end not in self.elements:
                     found.append(Problem(f"'{end}' is not an element", str(bond), bond.line))
             if bond.tail == bond.head:
                 found.append(Problem("a bond cannot join an element to itself", str(bond), bond.line))
@@ -182,6 +216,8 @@ class BondGraph:
 
     def _port_problems(self) -> list[Problem]:
         found = []
+        # the graph's own ports each stand for the one bond a parent will connect (docs/submodels.md)
+        outside = Counter(port.element for key, port in self.ports.items() if "." not in key)
         for name, element in self.elements.items():
             bonds = [b for b in self.bonds_of(name) if b.tail in self.elements and b.head in self.elements]
             where = f"element '{name}' ({element.kind.value})"
@@ -194,8 +230,37 @@ class BondGraph:
                     found.append(Problem(
                         f"a TF or GY needs exactly one bond ending at it and one leaving it, it has {ins} in and {outs} out",
                         where, element.line))
-            elif element.kind.is_junction and len(bonds) < 2:
-                found.append(Problem(f"a junction needs at least two bonds, it has {len(bonds)}", where, element.line))
+            elif element.kind.is_junction and len(bonds) + outside[name] < 2:
+                ports = f" and {outside[name]} port" if outside[name] else ""
+                found.append(Problem(f"a junction needs at least two bonds, it has {len(bonds)}{ports}", where,
+                                     element.line))
+        return found
+
+    def _external_port_problems(self) -> list[Problem]:
+        """This graph's ports: plain names, of a known domain, each at a junction; ``front.top`` not left open."""
+        found = []
+        for name, port in self.ports.items():
+            where = f"port '{name}'"
+            if "." in name:
+                found.append(Problem(f"the port of submodel instance '{name.rpartition('.')[0]}' is not joined to "
+                                     "a bond: call resolve_ports(graph)", where, port.line))
+                continue
+            if not NAME_PATTERN.match(name) or is_reserved(name):
+                found.append(Problem("not a valid port name (letters, digits, '_'; t, pi, e, f, p, q are reserved)",
+                                     where, port.line))
+            if port.domain not in DOMAINS:
+                found.append(Problem(f"unknown domain '{port.domain}' (domains: {', '.join(DOMAINS)})", where,
+                                     port.line))
+            element = self.elements.get(port.element)
+            if element is None:
+                found.append(Problem(f"'{port.element}' is not an element", where, port.line))
+            elif not element.kind.is_junction:
+                found.append(Problem(f"a port is a 0- or 1-junction, '{port.element}' is an element of type "
+                                     f"{element.kind.value}",
+                                     where, port.line))
+            if name in self.elements:
+                found.append(Problem(f"the name is also an element's: in a model that uses this one, "
+                                     f"'INSTANCE.{name}' must mean the port", where, port.line))
         return found
 
     def _name_problems(self) -> list[Problem]:
@@ -203,6 +268,8 @@ class BondGraph:
         found = []
         for name, expr in self.parameters.items():
             for used in sorted(expr.names()):
+                if used in self.parameters:
+                    continue
                 if used == "t" or "." in used:
                     found.append(Problem(f"a parameter cannot depend on '{used}'", f"parameter '{name}'",
                                          self.parameter_lines.get(name)))
@@ -229,7 +296,7 @@ class BondGraph:
                             ("discrete variable", self.discrete)):
             for name, item in items.items():
                 where = f"{what} '{name}'"
-                if not NAME_PATTERN.match(name) or name in RESERVED:
+                if not NAME_PATTERN.match(name) or is_reserved(name):
                     found.append(Problem("not a valid name (letters, digits, '_'; t, pi, e, f, p, q are reserved)",
                                          where, item.line))
                 elif name in owners:
@@ -314,4 +381,4 @@ class BondGraph:
         }
 
 
-__all__ = ["Bond", "BondGraph", "Kind"]
+__all__ = ["Bond", "BondGraph", "DOMAINS", "Kind", "Port"]

@@ -36,6 +36,12 @@ class Build:
     unusable: set[str] = field(default_factory=set)
     #: Extra functions for :func:`powerbond.expr.check_calls` (a later ``tables`` section adds these).
     functions: dict[str, int] | None = None
+    #: The directory of the model file (files it names are relative to it); None for text without a file.
+    base_dir: Path | None = None
+    #: The model files being loaded, outermost first, this one last (a file including itself is a cycle).
+    chain: tuple[Path, ...] = ()
+    #: How many bonds the ``submodels`` section added (the instances' own): numbered after the file's bonds.
+    instance_bonds: int = 0
 
     def problem(self, message: str, where: str = "", line: int | None = None) -> None:
         self.problems.append(Problem(message, where, line))
@@ -198,10 +204,19 @@ SECTIONS: dict[str, Section] = _sections()
 REQUIRED = ("elements", "bonds")
 
 
-def loads_graph(text: str, *, source: str = "<string>") -> tuple[BondGraph, SimulationSettings]:
-    """The bond graph and settings in model-file ``text``; one :class:`ModelError` with every problem."""
-    default_name = Path(source).stem if not source.startswith("<") else "model"
+def loads_graph(text: str, *, source: str = "<string>", base_dir: str | Path | None = None,
+                chain: tuple[Path, ...] = ()) -> tuple[BondGraph, SimulationSettings]:
+    """The bond graph and settings in model-file ``text``; one :class:`ModelError` with every problem.
+
+    Files the text names (submodels, tables) are relative to ``base_dir``: by default the directory
+    of ``source`` when that is a path, else the working directory. ``chain`` lists the model files
+    already being loaded (by :func:`load_graph`), to find files that include each other.
+    """
+    from_file = not source.startswith("<")
+    default_name = Path(source).stem if from_file else "model"
     build = Build(BondGraph(name=default_name or "model"))
+    build.base_dir = Path(base_dir) if base_dir is not None else (Path(source).parent if from_file else None)
+    build.chain = tuple(chain)
     root, build.problems = compose(text)
     if root is None and not build.problems:
         build.problem(f"the file is empty; a model is a mapping of sections ({', '.join(SECTIONS)})")
@@ -215,8 +230,11 @@ def loads_graph(text: str, *, source: str = "<string>") -> tuple[BondGraph, Simu
     return build.graph, build.settings
 
 
-def load_graph(path: str | Path) -> tuple[BondGraph, SimulationSettings]:
-    """The bond graph and settings in the model file at ``path`` (see :func:`loads_graph`)."""
+def load_graph(path: str | Path, *, chain: tuple[Path, ...] = ()) -> tuple[BondGraph, SimulationSettings]:
+    """The bond graph and settings in the model file at ``path`` (see :func:`loads_graph`).
+
+    ``chain``: the model files whose loading loads this one (submodels), outermost first.
+    """
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -228,7 +246,7 @@ def load_graph(path: str | Path) -> tuple[BondGraph, SimulationSettings]:
         raise ModelError(f"not UTF-8 text ({error.reason} at byte {error.start})", source=str(path)) from None
     except OSError as error:
         raise ModelError(f"cannot read the file: {error.strerror or error}", source=str(path)) from None
-    return loads_graph(text, source=str(path))
+    return loads_graph(text, source=str(path), base_dir=path.parent, chain=(*chain, path.resolve()))
 
 
 def _read_sections(root: Map, build: Build) -> None:
@@ -245,9 +263,17 @@ def _read_sections(root: Map, build: Build) -> None:
         node = root.get(key)
         if node is not None:
             handler(node, build)
+    resolve_port_references(build)
     if not build.unusable:
         build.problems += _graph_problems(build)
     build.problems += parameter_cycles(build.graph)
+
+
+def resolve_port_references(build: Build) -> None:
+    """After every section: bonds that name a submodel instance's port (``front.top``) join its junction."""
+    from .submodel_sections import resolve_section_ports
+
+    resolve_section_ports(build)
 
 
 def _graph_problems(build: Build) -> list[Problem]:

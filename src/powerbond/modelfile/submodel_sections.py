@@ -1,11 +1,189 @@
-"""Model-file sections ``ports`` and ``submodels`` (to be filled in)."""
+"""Model-file sections ``submodels`` and ``ports``, and the joining of bonds to ports (docs/submodels.md).
+
+```yaml
+submodels:                      # instances of other model files, flattened as front.spring, …
+  front: {file: strut.yaml, parameters: {k: k_f, c: 1500}}
+bonds:
+  - [body_mount, front.top]     # an instance's port is a bond end
+ports:                          # this file's own ports, for a parent that uses it as a submodel
+  top: {element: top, domain: translational}
+```
+
+The flattening itself is :func:`powerbond.graph.submodels.instantiate` and
+:func:`~powerbond.graph.submodels.resolve_ports`; this module only reads the sections and loads
+the files (relative to the including file's directory, each loaded once per section).
+"""
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
 
-def ports_section(node, build) -> None:
-    raise NotImplementedError
+from powerbond.errors import ModelError, Problem
+from powerbond.graph import DOMAINS, Bond
+from powerbond.graph.submodels import instantiate, resolve_ports
+
+from .yaml_nodes import Map, Node, Scalar, describe
+
+PORT_KEYS = ("element", "domain")
+INSTANCE_KEYS = ("file", "parameters")
 
 
-def submodels_section(node, build) -> None:
-    raise NotImplementedError
+def ports_section(node: Node, build) -> None:
+    """``NAME: {element: JUNCTION, domain: DOMAIN}`` for each port of this model."""
+    if not isinstance(node, Map):
+        build.problem(f"must be a mapping of name: {{element: …, domain: …}}, not {describe(node)}",
+                      "section 'ports'", node.line)
+        build.unusable.add("ports")
+        return
+    build.duplicates(node, "port")
+    for entry in node.unique():
+        where = f"port '{entry.key}'"
+        value = entry.value
+        if not isinstance(value, Map):
+            build.problem(f"a port is {{element: JUNCTION, domain: DOMAIN}} (domains: {', '.join(DOMAINS)}), "
+                          f"not {describe(value)}", where, entry.line)
+            continue
+        texts = _texts(value, PORT_KEYS, where, build)
+        if texts is not None:
+            build.graph.add_port(entry.key, texts["element"], texts["domain"], line=entry.line)
+
+
+def submodels_section(node: Node, build) -> None:
+    """``NAME: {file: FILE, parameters: {PARAMETER: expression of this file's names, …}}`` for each instance."""
+    if not isinstance(node, Map):
+        build.problem(f"must be a mapping of name: {{file: …, parameters: …}}, not {describe(node)}",
+                      "section 'submodels'", node.line)
+        build.unusable.add("submodels")
+        return
+    build.duplicates(node, "submodel")
+    loaded: dict[Path, object] = {}
+    before = len(build.graph.bonds)
+    for entry in node.unique():
+        if not _instance(entry.key, entry.value, entry.line, build, loaded):
+            build.unusable.add("submodels")  # the model is incomplete: its own checks would only add noise
+    build.instance_bonds = len(build.graph.bonds) - before
+
+
+def resolve_section_ports(build) -> None:
+    """After every section: the file's own bonds are numbered first, as listed, the instances' after;
+    then bonds naming an instance's port (``front.top``) join its junction."""
+    graph = build.graph
+    count = getattr(build, "instance_bonds", 0)
+    if count:
+        inner = graph.bonds[:count]
+        graph.bonds[:] = [Bond(number, b.tail, b.head, b.line) for number, b in enumerate(graph.bonds[count:] + inner)]
+        graph._index_size = -1  # renumbered in place: the element → bonds index is rebuilt
+        build.instance_bonds = 0
+    if build.unusable or not any("." in key for key in graph.ports):
+        return
+    try:
+        resolve_ports(graph)
+    except ModelError as error:
+        build.problems += error.problems
+        # a bond to a misspelt port is reported as that; not also as a bond to an unknown element
+        instances = {name.rpartition(".")[0] for name in graph.elements if "." in name}
+        build.broken |= {end for bond in graph.bonds for end in (bond.tail, bond.head)
+                         if end not in graph.elements and end.rpartition(".")[0] in instances}
+
+
+def _instance(name: str, node: Node, line: int, build, loaded: dict) -> bool:
+    """Instantiate ``name: node``; False when it could not be (after a problem)."""
+    where = f"submodel '{name}'"
+    if not isinstance(node, Map):
+        build.problem(f"a submodel is {{file: FILE, parameters: {{…}}}}, not {describe(node)}", where, line)
+        return False
+    if "file" not in node:
+        build.problem("has no file (a submodel is {file: FILE, parameters: {…}})", where, line)
+        return False
+    texts = _texts(node, INSTANCE_KEYS, where, build, optional=("parameters",), text_keys=("file",))
+    if texts is None:
+        return False
+    overrides = {}
+    values = node.get("parameters")
+    if values is not None:
+        if not isinstance(values, Map):
+            build.problem(f"parameters must be a mapping of name: value, not {describe(values)}",
+                          f"{where}, parameters", values.line)
+            return False
+        for first, again in values.duplicates():
+            build.problem(f"given twice (first on line {first.line})", f"{where}, parameter '{again.key}'",
+                          again.line)
+        for item in values.unique():
+            overrides[item.key] = build.expression(item.value, f"{where}, parameter '{item.key}'",
+                                                   what="a parameter")
+    submodel = _load(texts["file"], where, line, build, loaded)
+    if submodel is None:
+        return False
+    try:
+        instantiate(build.graph, name, submodel, parameters=overrides, line=line)
+    except ModelError as error:
+        build.problems += error.problems
+        return False
+    return True
+
+
+def _load(file: str, where: str, line: int, build, loaded: dict):
+    """The graph in ``file`` (relative to the including file), or None after a problem."""
+    base = build.base_dir if build.base_dir is not None else Path()
+    path = base / file
+    resolved = path.resolve()
+    if resolved in loaded:
+        return loaded[resolved]
+    loaded[resolved] = None  # a file that failed is reported once, for its first instance
+    if resolved in build.chain:
+        start = build.chain[build.chain.index(resolved):]
+        shown = " -> ".join(_shown(p, build.chain) for p in (*start, resolved))
+        build.problem(f"model files include each other in a cycle: {shown}", where, line)
+        return None
+    if path.is_dir():
+        build.problem(f"'{file}' is a directory, not a model file", where, line)
+        return None
+    if not path.is_file():
+        build.problem(f"the file '{file}' does not exist (looked for {path})", where, line)
+        return None
+    from .loader import load_graph
+
+    try:
+        graph, _settings = load_graph(path, chain=build.chain)
+    except ModelError as error:
+        build.problems += [Problem(f"in {error.source or path}: {p}", where, line) for p in error.problems]
+        return None
+    loaded[resolved] = graph
+    return graph
+
+
+def _shown(path: Path, chain: tuple[Path, ...]) -> str:
+    """``path`` relative to the outermost file's directory where that is shorter."""
+    try:
+        relative = os.path.relpath(path, chain[0].parent)
+    except ValueError:  # another drive
+        return str(path)
+    return relative if len(relative) < len(str(path)) else str(path)
+
+
+def _texts(node: Map, keys: tuple[str, ...], where: str, build, *, optional: tuple[str, ...] = (),
+           text_keys: tuple[str, ...] | None = None) -> dict[str, str] | None:
+    """The text of each of ``text_keys`` (default: all ``keys``) in ``node``; None after a problem."""
+    ok = True
+    for first, again in node.duplicates():
+        build.problem(f"given twice (first on line {first.line})", f"{where}, {again.key}", again.line)
+    for entry in node.unique():
+        if entry.key not in keys:
+            build.problem(f"unknown key '{entry.key}' (known: {', '.join(keys)})", where, entry.line)
+            ok = False
+    texts = {}
+    for key in text_keys or keys:
+        value = node.get(key)
+        if value is None:
+            if key not in optional:
+                build.problem(f"has no {key} (a port is {{element: JUNCTION, domain: DOMAIN}}; "
+                              f"domains: {', '.join(DOMAINS)})" if key in PORT_KEYS else f"has no {key}",
+                              where, node.line)
+                ok = False
+        elif not (isinstance(value, Scalar) and value.value is not None and value.text.strip()):
+            build.problem(f"{key} must be text, not {describe(value)}", f"{where}, {key}", value.line)
+            ok = False
+        else:
+            texts[key] = value.text.strip()
+    return texts if ok else None

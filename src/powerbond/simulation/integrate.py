@@ -37,6 +37,8 @@ METHODS = FIXED + tuple(SCIPY.values())
 STATE_LIMIT = 1e150
 #: Events firing at one instant this many times in a row are chattering (as PB_ZENO_LIMIT in runtime.c).
 ZENO_LIMIT = 100
+#: Events closer than this (relative) time do not advance time (PB_EVENT_STALL in runtime.c).
+EVENT_STALL = 2e-13
 
 
 @dataclass
@@ -209,7 +211,7 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows: 
     if method in IMPLICIT:
         options["jac"] = jac
     has_events = bool(system.event_names)
-    stalled = 0
+    stalled, last_event = 0, -math.inf
     idx = 0
     t_old, x_old = a, x.copy()
     try:
@@ -242,8 +244,9 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows: 
                     for k in fired:
                         system.apply_event(k, t_new, x_old, p)
                         rows.events.append((float(t_new), system.event_names[k]))
-                    stalled = stalled + 1 if fired and len(rows.events) > len(fired) and \
-                        rows.events[-len(fired) - 1][0] == t_new else 0
+                    advanced = t_new - last_event > EVENT_STALL * max(1.0, abs(t_new))
+                    stalled = 0 if advanced else stalled + len(fired)
+                    last_event = t_new if fired else last_event
                     if stalled > ZENO_LIMIT:
                         raise SimulationError("events kept firing without time advancing (chattering)", time=t_new)
                     restarted = True
