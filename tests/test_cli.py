@@ -118,3 +118,14 @@ def test_every_example_checks_and_simulates(name, tmp_path):
     assert run("check", path).exit_code == 0
     result = run("simulate", path, "--out", tmp_path / "o.csv")
     assert result.exit_code == 0, result.output
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.yaml")), ids=lambda p: p.stem)
+def test_every_example_checks_and_simulates_from_the_cli(path, tmp_path):
+    """Exit code 0 for `check` and for `simulate` of every shipped example (unstable.yaml: 1, by design)."""
+    assert run("check", path).exit_code == 0
+    out = tmp_path / "out.csv"
+    result = run("simulate", path, "--out", out)
+    expected = 1 if path.stem == "unstable" else 0
+    assert result.exit_code == expected, result.output
+    assert len(pd.read_csv(out)) > 1

@@ -37,6 +37,8 @@ METHODS = FIXED + tuple(SCIPY.values())
 STATE_LIMIT = 1e150
 #: Events firing at one instant this many times in a row are chattering (as PB_ZENO_LIMIT in runtime.c).
 ZENO_LIMIT = 100
+#: Steps in a row that do not advance time before a variable-step solver is said to have stalled.
+STANDING_LIMIT = 100
 #: Events closer than this (relative) time do not advance time (PB_EVENT_STALL in runtime.c).
 EVENT_STALL = 2e-13
 
@@ -218,12 +220,16 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows: 
         while True:
             solver = getattr(spi, method)(fun, t_old, x_old, b, **options)
             g_old = system.events(t_old, x_old, p) if has_events else None
-            restarted = False
+            restarted, standing = False, 0
             while solver.status == "running":
                 message = solver.step()
                 if solver.status == "failed":
                     return x_old, t_old, (t_old, f"{method} failed: {message}")
                 t_new, x_new = float(solver.t), np.array(solver.y, dtype=float)
+                standing = standing + 1 if t_new <= t_old else 0
+                if standing > STANDING_LIMIT:  # scipy's LSODA can report "running" with a zero step forever
+                    return x_old, t_old, (t_old, f"{method} stopped advancing (its step size fell to zero): "
+                                                 "the solution is probably blowing up")
                 if not _finite(x_new):
                     return x_old, t_old, (t_old, "the state became non-finite (or |x| >= 1e150): the solution blew up")
                 dense = solver.dense_output() if t_new > t_old else (lambda _t, x=x_new: x)
