@@ -655,6 +655,8 @@ def render_document(report: Report, tables: str) -> str:
         "(`VmHWM`; `ru_maxrss` would include the parent's size, inherited over fork + exec), for compilation also "
         "gcc's (its largest process, from `/usr/bin/time -f %M`). Targets: 500 states derive + compile < 5 s, cached "
         "reload < 0.2 s, simulation within 1.5× of hand-written C, `import powerbond` < 0.5 s.", "",
+        "What tables and events cost per step is measured by `python benchmarks/switching.py`: "
+        "[benchmarks-switching.md](benchmarks-switching.md).", "",
         tables,
     ])
 

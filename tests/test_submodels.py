@@ -450,3 +450,30 @@ def test_the_python_example_of_the_docs_runs():
     namespace = {}
     exec(re.findall(r"```python\n(.*?)```", text, re.S)[0], namespace)
     assert np.max(np.abs(namespace["result"]["front.spring.q"])) > 0
+
+
+def test_a_rotational_port_joined_to_a_hydraulic_one_is_an_error_naming_both(tmp_path):
+    (tmp_path / "shaft.yaml").write_text(SHAFT)
+    (tmp_path / "line.yaml").write_text("""\
+name: line
+elements:
+  node: {type: '0'}
+  leak: {type: R, resistance: 1.0e9}
+bonds:
+  - [node, leak]
+ports:
+  inlet: {element: node, domain: hydraulic}
+""")
+    (tmp_path / "pump.yaml").write_text("""\
+submodels:
+  shaft: {file: shaft.yaml}
+  line: {file: line.yaml}
+elements:
+  motor: {type: Se, effort: 5}
+bonds:
+  - [motor, shaft.hub_port]
+  - [shaft.hub_port, line.inlet]
+""")
+    text = errors(tmp_path / "pump.yaml")
+    assert ("joins port 'shaft.hub_port' (rotational) to port 'line.inlet' (hydraulic): a bond joins ports of "
+            "the same domain") in text

@@ -19,11 +19,20 @@ def causality_report(equations: Equations) -> list[str]:
     for loop in equations.loops:
         kind = "linear" if loop.linear else "nonlinear"
         dependent = [name for name in loop.elements if name in equations.dependent]
-        what = (f"elimination of {', '.join(dependent)} (through {', '.join(n for n in loop.elements if n not in dependent)})"
-                if dependent else f"algebraic loop through {', '.join(loop.elements)}")
+        holds = [name for name in loop.elements if f"{name}.hold" in loop.unknowns]
+        if dependent:
+            what = f"elimination of {', '.join(dependent)} (through {', '.join(n for n in loop.elements if n not in dependent)})"
+        elif holds and len(holds) == len(loop.unknowns):
+            what = f"stick-slip hold effort of {', '.join(holds)}"
+        else:
+            what = f"algebraic loop through {', '.join(loop.elements)}"
         lines.append(f"{what}: {kind}, solved {loop.method}ally for {', '.join(loop.unknowns)}")
     for name, how in equations.inverted.items():
         lines.append(f"law of '{name}' inverted {how}ally" + (" (solved at run time)" if how == "numeric" else ""))
+    events = [e.name for e in equations.program.events if not e.initial]
+    if events:
+        lines.append(f"events ({len(events)}): {', '.join(events)}; discrete variables: "
+                     + ", ".join(equations.program.discrete_names))
     if causality.arbitrary:
         lines.append("arbitrary causal choices on: " + ", ".join(str(graph.bonds[i]) for i in causality.arbitrary))
     lines.append("causality:")
