@@ -118,3 +118,22 @@ def test_friction_needs_an_inertia_to_hold():
         [("push", "j"), ("j", "pad"), ("j", "damper")])
     with pytest.raises(powerbond.ModelError, match="pad"):
         powerbond.Model(graph).equations()
+
+
+def test_two_clutches_in_series_lock_one_after_the_other():
+    """J1 (30 rad/s, driven by 10 N m) -A(15 N m)- J2 -B(8 N m)- J3 (2 kg m², load 1 N m), by hand:
+    B cannot hold at the start (it would need 10.33 N m), so both slip: w1' = −5, w2' = 15 − 8 = 7,
+    w3' = 3.5 → A locks at 2.5 s; then J1 + J2 gain 1 rad/s² → B locks at 6 s; then all gain 2.25
+    rad/s², A holding 10 − 2.25 = 7.75 N m and B 1 + 2·2.25 = 5.5 N m."""
+    graph = BondGraph.from_parts("two_clutches", [
+        Se("motor", 10.0), One("a"), I("J1", inertia=1.0, p0=30.0), Zero("c1"), R("A", friction=15.0),
+        One("b"), I("J2", inertia=1.0), Zero("c2"), R("B", friction=8.0), One("d"), I("J3", inertia=2.0),
+        Se("load", -1.0)],
+        [("motor", "a"), ("a", "J1"), ("a", "c1"), ("c1", "A"), ("c1", "b"), ("b", "J2"), ("b", "c2"),
+         ("c2", "B"), ("c2", "d"), ("d", "J3"), ("load", "d")])
+    result = powerbond.Model(graph).simulate(10.0, method="rk4", dt=1e-3, output_dt=0.01)
+    assert [name for _, name in result.events] == ["A.start", "B.start", "A.lock", "B.lock"]
+    assert result.event_times("A.lock") == pytest.approx([2.5], abs=1e-9)
+    assert result.event_times("B.lock") == pytest.approx([6.0], abs=1e-9)
+    assert result["J3.f"][-1] == pytest.approx(21.0 + 4 * 2.25, abs=1e-9)
+    assert result["A.e"][-1] == pytest.approx(7.75) and result["B.e"][-1] == pytest.approx(5.5)
