@@ -145,34 +145,48 @@ def linearize(model, sets, at, time, as_json):
             click.echo(f"  {value.real:.6g} {'+' if value.imag >= 0 else '-'} {abs(value.imag):.6g}j")
 
 
+def run_options(command):
+    """The options of a simulation run, shared by ``simulate`` and ``activity``."""
+    options = [
+        click.option("--t-end", type=float, help="End time [s] (default: the file's simulation: section, else 10)."),
+        click.option("--dt", type=float, help="Step [s] of rk4 / euler-si; the largest step of the variable-step methods."),
+        click.option("--method", help="rk4, euler-si, or a scipy method: LSODA (default), RK45, DOP853, Radau, BDF."),
+        click.option("--output-dt", type=float, help="Output interval [s] (default t_end/1000)."),
+        click.option("--rtol", type=float, help="Relative tolerance of variable-step methods (default 1e-6)."),
+        click.option("--atol", type=float, help="Absolute tolerance of variable-step methods (default 1e-9)."),
+        set_option,
+        click.option("--input", "input_specs", multiple=True, metavar="NAME=FILE:COLUMN",
+                     help="Drive input NAME by COLUMN of the CSV FILE over its time column (repeatable)."),
+        click.option("--backend", type=click.Choice(["auto", "c", "python"]), default="auto", show_default=True),
+    ]
+    for option in reversed(options):
+        command = option(command)
+    return command
+
+
+def _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend) -> dict:
+    """Keyword arguments of ``Model.simulate`` / ``Model.activity`` from the run options."""
+    return dict(t_end=t_end, dt=dt, method=method, params=_assignments(sets, "--set"), output_dt=output_dt,
+                rtol=rtol, atol=atol, backend=backend, inputs=_input_tables(input_specs) or None)
+
+
 @main.command()
 @model_argument
-@click.option("--t-end", type=float, help="End time [s] (default: the file's simulation: section, else 10).")
-@click.option("--dt", type=float, help="Step [s] of rk4 / euler-si; the largest step of the variable-step methods.")
-@click.option("--method", help="rk4, euler-si, or a scipy method: LSODA (default), RK45, DOP853, Radau, BDF.")
-@click.option("--output-dt", type=float, help="Output interval [s] (default t_end/1000).")
-@click.option("--rtol", type=float, help="Relative tolerance of variable-step methods (default 1e-6).")
-@click.option("--atol", type=float, help="Absolute tolerance of variable-step methods (default 1e-9).")
-@set_option
-@click.option("--input", "input_specs", multiple=True, metavar="NAME=FILE:COLUMN",
-              help="Drive input NAME by COLUMN of the CSV FILE over its time column (repeatable).")
+@run_options
 @click.option("--out", type=click.Path(dir_okay=False), help="Write the results: FILE.csv or FILE.parquet.")
 @click.option("--bonds", is_flag=True, help="Also write every bond's effort, flow and power.")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Plot chosen signals to FILE.png.")
 @click.option("--signals", help="Comma-separated signals to plot (default: the states).")
-@click.option("--backend", type=click.Choice(["auto", "c", "python"]), default="auto", show_default=True)
 @guarded
-def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, out, bonds, plot, signals, backend):
+def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, out, bonds, plot, signals):
     """Simulate MODEL and write/plot the results."""
     loaded = _load(model)
     chosen = [s.strip() for s in signals.split(",") if s.strip()] if signals else None
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
-    inputs = _input_tables(input_specs)
+    settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
     try:
-        result = loaded.simulate(t_end, dt=dt, method=method, params=_assignments(sets, "--set"),
-                                 output_dt=output_dt, rtol=rtol, atol=atol, backend=backend,
-                                 inputs=inputs or None)
+        result = loaded.simulate(settings.pop("t_end"), **settings)
     except SimulationError as error:
         if error.partial is not None:
             _write(error.partial, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
@@ -180,6 +194,55 @@ def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs,
     _write(result, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
     click.echo(f"{loaded.name}: simulated {result.t[-1]:g} s with {result.method}, {len(result.t)} samples"
                + (f" → {out}" if out else "") + (f", plot → {plot}" if plot else ""))
+
+
+@main.command()
+@model_argument
+@run_options
+@click.option("--out", type=click.Path(dir_okay=False), help="Write the ranked table to FILE.csv.")
+@click.option("--bonds", "bonds_out", type=click.Path(dir_okay=False), help="Write every bond's activity to FILE.csv.")
+@click.option("--plot", type=click.Path(dir_okay=False), help="A ranked bar chart of the activity indices, FILE.png.")
+@guarded
+def activity(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, out, bonds_out, plot):
+    """Rank MODEL's I, C and R elements by activity ∫|P| dt over a run (MORA, docs/activity.md)."""
+    if out and not out.lower().endswith(".csv"):
+        raise ModelError(f"--out {out}: the activity table is written as .csv")
+    loaded = _load(model)
+    settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
+    ranked = loaded.activity(settings.pop("t_end"), **settings)
+    click.echo(ranked.text())
+    if out:
+        ranked.write(out)
+    if bonds_out:
+        import pandas as pd
+
+        pd.DataFrame(ranked.bonds, columns=["bond", "activity"]).to_csv(bonds_out, index=False, float_format="%.10g")
+    if plot:
+        ranked.plot(plot)
+
+
+@main.command()
+@model_argument
+@set_option
+@click.option("--at", multiple=True, metavar="STATE=VALUE", help="Operating point: a state's value (repeatable).")
+@click.option("--time", type=float, default=0.0, show_default=True, help="Time of the operating point [s].")
+@click.option("--json", "as_json", is_flag=True, help="Print the modes as JSON.")
+@guarded
+def modes(model, sets, at, time, as_json):
+    """The linear modes of MODEL: natural frequency, damping ratio and the states taking part."""
+    from powerbond.analysis import modes as find_modes
+
+    linear = _load(model).linearize(params=_assignments(sets, "--set"), at=_assignments(at, "--at"), t=time)
+    found = find_modes(linear)
+    if as_json:
+        click.echo(json.dumps([mode.to_dict() for mode in found]))
+        return
+    click.echo(f"{'eigenvalue':>28} {'f [Hz]':>10} {'damping':>9}  states (participation)")
+    for mode in found:
+        value = mode.eigenvalue
+        shown = ", ".join(f"{name} {share:.2f}" for name, share in mode.participation[:4])
+        click.echo(f"{value.real:>13.6g} {'+' if value.imag >= 0 else '-'} {abs(value.imag):<12.6g}j "
+                   f"{mode.frequency_hz:>10.4g} {mode.damping_ratio:>9.4f}  {shown}")
 
 
 def _write(result, *, out, bonds, plot, signals, title):

@@ -17,6 +17,7 @@ from powerbond.causality import Causality, IncompleteCausality, assign_causality
 from powerbond.errors import ModelError, Problem
 from powerbond.graph import BondGraph, Kind
 
+from .activity import activity_quadratures
 from .breakpoints import find_breakpoints
 from .dependent import UnsupportedDependent, dependent_nodes, resolve
 from .derive import CausalForm
@@ -77,16 +78,22 @@ class Equations:
         return {f"{name}.{str(symbol).rsplit('.', 1)[-1]}": assigned[symbol] for name, symbol in self.form.inputs.items()}
 
 
-def derive_equations(graph: BondGraph) -> Equations:
+def derive_equations(graph: BondGraph, *, activity: bool = False) -> Equations:
     """Causality, assignments, loops, dependent storage, outputs → :class:`Equations`.
 
     The graph must be valid (``graph.check()``, as :class:`~powerbond.Model` does on creation).
+    With ``activity`` the program also integrates every element's and bond's activity
+    ∫|e·f| dt (``activity.py``).
     """
     causality, form, steps, loops = _causal_steps(graph)
 
     storage = [s for s in form.storage.values() if s.integral]
     states = [s.symbol for s in storage] + [form.signals[name] for name in form.signal_rates]
     derivatives = [s.received for s in storage] + list(form.signal_rates.values())
+    if activity:
+        for symbol, rate in activity_quadratures(graph, form):
+            states.append(symbol)
+            derivatives.append(rate)
     outputs = _outputs(graph, form)
     jacobian = forward_jacobian(steps, derivatives, states)
     every = [step.expr for step in steps if isinstance(step, Assign)]

@@ -21,6 +21,8 @@ from powerbond.modelfile import SimulationSettings, load_graph
 
 from .result import Result
 
+ACTIVITY_PREFIX = "activity:"  # the state names of equations/activity.py (not imported: no sympy here)
+
 @cache
 def code_fingerprint() -> str:
     """A hash of the sources that turn a graph into compiled code: a cached build from another
@@ -45,7 +47,7 @@ class Model:
         self.settings = settings or SimulationSettings()
         self.source = source
         self._compiled = {}
-        self._equations = None
+        self._equations = {}
 
     @classmethod
     def from_file(cls, path: str | Path) -> "Model":
@@ -57,13 +59,14 @@ class Model:
         return self.graph.name
 
     # -- derivation ---------------------------------------------------------------------------
-    def equations(self):
-        """The derived :class:`~powerbond.equations.Equations` (causality, program, report); cached."""
-        if self._equations is None:
+    def equations(self, *, activity: bool = False):
+        """The derived :class:`~powerbond.equations.Equations` (causality, program, report); cached.
+        With ``activity`` the program also integrates every element's and bond's ∫|P| dt."""
+        if activity not in self._equations:
             from powerbond.equations import derive_equations
 
-            self._equations = derive_equations(self.graph)
-        return self._equations
+            self._equations[activity] = derive_equations(self.graph, activity=activity)
+        return self._equations[activity]
 
     def causality(self):
         return self.equations().causality
@@ -76,24 +79,30 @@ class Model:
     @cached_property
     def key(self) -> str:
         """Content hash of the structure and laws (parameter values excluded)."""
-        text = json.dumps({"graph": self.graph.canonical(), "code": code_fingerprint()}, sort_keys=True)
+        return self._key(activity=False)
+
+    def _key(self, *, activity: bool) -> str:
+        text = json.dumps({"graph": self.graph.canonical(), "code": code_fingerprint(), "activity": activity},
+                          sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:32]
 
-    def compiled(self, *, backend: str = "auto"):
-        """The compiled right-hand side (C where a compiler exists, else Python, with a warning)."""
-        if backend not in self._compiled:
+    def compiled(self, *, backend: str = "auto", activity: bool = False):
+        """The compiled right-hand side (C where a compiler exists, else Python, with a warning);
+        with ``activity``, the variant that also integrates the activities."""
+        key = self._key(activity=True) if activity else self.key
+        if (backend, activity) not in self._compiled:
             from powerbond.codegen import load_cached
             from powerbond.codegen.compile import find_compiler
 
-            system = load_cached(self.key) if backend in ("auto", "c") else None
+            system = load_cached(key) if backend in ("auto", "c") else None
             if system is not None and system.backend == "python" and backend != "python" and find_compiler():
                 system = None  # a compiler has appeared since the Python fallback was cached
             if system is None:
                 from powerbond.codegen import compile_program
 
-                system = compile_program(self.equations().program, key=self.key, backend=backend)
-            self._compiled[backend] = system
-        return self._compiled[backend]
+                system = compile_program(self.equations(activity=activity).program, key=key, backend=backend)
+            self._compiled[backend, activity] = system
+        return self._compiled[backend, activity]
 
     # -- values ---------------------------------------------------------------------------------
     def parameter_values(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
@@ -102,6 +111,9 @@ class Model:
     def initial_state(self, state_names, values: dict[str, float]) -> np.ndarray:
         x0 = []
         for name in state_names:
+            if name.startswith(ACTIVITY_PREFIX):
+                x0.append(0.0)
+                continue
             if name in self.graph.signals:
                 signal = self.graph.signals[name]
                 law, what, where, line = signal.initial, "the initial value", f"signal '{name}'", signal.line
@@ -152,11 +164,13 @@ class Model:
     def simulate(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto",
-                 inputs: dict[str, Table] | None = None) -> Result:
+                 inputs: dict[str, Table] | None = None, activity: bool = False) -> Result:
         """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up.
 
         ``inputs`` replaces the data of the model's inputs (``{name: Table}``, e.g. from
-        :func:`powerbond.modelfile.csv_input.read_column`) without recompiling."""
+        :func:`powerbond.modelfile.csv_input.read_column`) without recompiling. With ``activity``
+        the states also hold every element's and bond's activity ``activity:NAME`` (∫|P| dt, J);
+        :func:`powerbond.analysis.activity` ranks them."""
         from .integrate import FIXED, METHODS, integrate
 
         settings = self.settings
@@ -171,7 +185,7 @@ class Model:
         if method.lower() in FIXED and dt is None:
             dt = output_dt / 10
         values = self.parameter_values(params)
-        system = self.compiled(backend=backend)
+        system = self.compiled(backend=backend, activity=activity)
         x0 = self.initial_state(system.state_names, values)
         p = self.runtime_parameters(system, values, inputs)
         run = integrate(system, x0=x0, params=p, t_end=t_end, method=method, dt=dt, output_dt=output_dt,
@@ -181,6 +195,18 @@ class Model:
             states = dict(zip(system.state_names, map(float, run.fail_state))) if run.fail_state is not None else {}
             raise SimulationError(f"{self.name}: {run.message}", time=run.fail_time, states=states, partial=result)
         return result
+
+    def activity(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
+                 params: dict[str, float] | None = None, output_dt: float | None = None,
+                 rtol: float | None = None, atol: float | None = None, backend: str = "auto",
+                 inputs: dict[str, Table] | None = None):
+        """Every energy element's activity ∫|P| dt over a run, ranked (:class:`~powerbond.simulation.activity.Activity`);
+        the options are :meth:`simulate`'s. A failed run raises :class:`SimulationError`."""
+        from .activity import rank
+
+        result = self.simulate(t_end, dt=dt, method=method, params=params, output_dt=output_dt, rtol=rtol,
+                               atol=atol, backend=backend, inputs=inputs, activity=True)
+        return rank(self, result)
 
     def _result(self, system, run) -> Result:
         storage = [f"{name}.{'p' if e.kind is Kind.I else 'q'}" for name, e in self.graph.elements.items() if e.kind.is_storage]
