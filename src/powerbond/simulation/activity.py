@@ -109,5 +109,9 @@ def rank(model, result) -> Activity:
     ranked = sorted(((name, e.kind.value, final[name]) for name, e in graph.elements.items() if e.kind in RANKED),
                     key=lambda row: (-row[2], row[0]))
     sources = tuple((name, final[name]) for name, e in graph.elements.items() if e.kind.is_source)
-    bonds = tuple((f"bond{b.index + 1}", final[f"bond{b.index + 1}"]) for b in graph.bonds)
+    def of_bond(bond) -> float:  # a one-port element's bond carries that element's activity
+        ends = [end for end in (bond.tail, bond.head) if graph.elements[end].kind.is_one_port]
+        return final[ends[0]] if ends else final[f"bond{bond.index + 1}"]
+
+    bonds = tuple((f"bond{b.index + 1}", of_bond(b)) for b in graph.bonds)
     return Activity(model.name, float(result.t[-1]), tuple(ranked), sources, bonds)
