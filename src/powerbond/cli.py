@@ -223,6 +223,38 @@ def activity(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs,
 
 @main.command()
 @model_argument
+@run_options
+@click.option("--keep", "keeps", type=float, multiple=True, required=True,
+              help="Activity share to keep, e.g. 0.98 (repeatable: a sweep, writing OUT_0.98.yaml, …).")
+@click.option("--pin", "pins", multiple=True, metavar="NAME", help="An element never removed (repeatable).")
+@click.option("--outputs", help="Comma-separated signals to compare (default: kept I flows and C efforts).")
+@click.option("--out", type=click.Path(dir_okay=False), required=True, help="The reduced model file (.yaml).")
+@click.option("--report", type=click.Path(file_okay=False), help="Write DIR/report.md and overlay figures.")
+@guarded
+def reduce(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, keeps, pins, outputs, out,
+           report):
+    """Reduce MODEL by MORA: remove the least active elements while the kept activity stays >= --keep."""
+    from pathlib import Path
+
+    from powerbond.reduction.sweep import reduce_sweep
+
+    if not out.lower().endswith((".yaml", ".yml")):
+        raise ModelError(f"--out {out}: the reduced model is written as .yaml")
+    loaded = _load(model)
+    settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
+    chosen = [s.strip() for s in outputs.split(",") if s.strip()] if outputs else None
+    sweep = reduce_sweep(loaded, keeps=keeps, pinned=pins, outputs=chosen, out=Path(out),
+                         report=Path(report) if report else None, t_end=settings.pop("t_end"), settings=settings)
+    click.echo(sweep.summary)
+    if sweep.report:
+        click.echo(f"report → {sweep.report}")
+    failed = [row for row in sweep.rows if row.error]
+    if failed:
+        raise SimulationError(f"{len(failed)} reduced model(s) failed: " + "; ".join(r.error for r in failed))
+
+
+@main.command()
+@model_argument
 @set_option
 @click.option("--at", multiple=True, metavar="STATE=VALUE", help="Operating point: a state's value (repeatable).")
 @click.option("--time", type=float, default=0.0, show_default=True, help="Time of the operating point [s].")

@@ -11,6 +11,7 @@ own checks (:meth:`~powerbond.graph.BondGraph.problems`). Formats (docs/model-fi
       engine: {file: engine.csv, grid: true}                     # 2-D from a CSV grid
     inputs:
       v_ref:  {file: trace.csv, column: speed, time: t}          # time: optional
+      load:   {t: [0, 1, 2], values: [0, 5, 5]}                  # inline
     signals:
       error:    v_ref - body.f                                   # a named expression
       integral: {der: error, initial: 0}                         # an extra state
@@ -42,7 +43,7 @@ if TYPE_CHECKING:
     from .loader import Build
 
 TABLE_KEYS = ("x", "y", "values", "file", "column", "grid")
-INPUT_KEYS = ("file", "column", "time")
+INPUT_KEYS = ("file", "column", "time", "t", "values")
 STATE_KEYS = ("der", "initial")
 EVENT_KEYS = ("when", "direction", "if", "do")
 
@@ -192,6 +193,8 @@ def _input(name: str, node: Node, line: int, build: Build) -> Table:
         return _stand_in(name, 1, line)
     if not _keys(node, INPUT_KEYS, where, build):
         return _stand_in(name, 1, line)
+    if "file" not in node and "t" in node:
+        return _inline_input(name, node, line, build)
     missing = [key for key in ("file", "column") if key not in node]
     if missing:
         build.problem(f"needs {' and '.join(missing)} ({{file: trace.csv, column: NAME}})", where, line)
@@ -207,6 +210,19 @@ def _input(name: str, node: Node, line: int, build: Build) -> Table:
     except ModelError as error:
         build.problems += error.problems
         return _stand_in(name, 1, line)
+
+
+def _inline_input(name: str, node: Map, line: int, build: Build) -> Table:
+    """``{t: […], values: […]}``: an input given in the file (as ``powerbond reduce`` writes them)."""
+    where = f"input '{name}'"
+    if "values" not in node:
+        build.problem("an inline input needs values: beside t: ({t: [0, 1], values: [0, 5]})", where, line)
+        return _stand_in(name, 1, line)
+    times = _numbers(node.get("t"), where, "t", build, line=_key_line(node, "t"))
+    values = _numbers(node.get("values"), where, "values", build, line=_key_line(node, "values"))
+    if times is None or values is None:
+        return _stand_in(name, 1, line)
+    return Table.of(name, times, values, line=line)
 
 
 # -- signals and discrete variables ---------------------------------------------------------
