@@ -267,7 +267,7 @@ def test_inputs_from_csv(here):
     ("t,speed\n0,1\n1,2,3\n", "{file: trace.csv, column: speed}", "trace.csv is not a readable CSV file"),
     ("t,speed\n0,1\n1,2\n", "{file: trace.csv}", "needs column"),
     ("t,speed\n0,1\n1,2\n", "{file: trace.csv, column: speed, unit: m/s}",
-     "unknown key 'unit' (allowed: file, column, time)"),
+     "unknown key 'unit' (allowed: file, column, time, t, values)"),
     ("t,speed\n0,1\n1,2\n", "{file: trace.csv, column: [speed]}", "column must be text, not a list"),
     ("t,speed\n0,1\n1,2\n", "trace.csv", "must be a mapping {file: trace.csv, column: NAME}"),
 ])
