@@ -277,6 +277,43 @@ def modes(model, sets, at, time, as_json):
                    f"{mode.frequency_hz:>10.4g} {mode.damping_ratio:>9.4f}  {shown}")
 
 
+@main.command()
+@model_argument
+@set_option
+@click.option("--input", "input_name", required=True, help="The input: a source's name (see `linearize`).")
+@click.option("--output", "output_name", required=True, help="The output: NAME.e or NAME.f of a one-port element.")
+@click.option("--from", "low", type=float, default=0.01, show_default=True, help="Lowest frequency [Hz].")
+@click.option("--to", "high", type=float, default=100.0, show_default=True, help="Highest frequency [Hz].")
+@click.option("--points", type=int, default=400, show_default=True, help="Frequencies, log-spaced.")
+@click.option("--out", type=click.Path(dir_okay=False), help="Write frequency_hz, magnitude, phase_deg to FILE.csv.")
+@click.option("--plot", type=click.Path(dir_okay=False), help="A Bode plot, FILE.png.")
+@guarded
+def bode(model, sets, input_name, output_name, low, high, points, out, plot):
+    """Frequency response of MODEL (linearised at its initial state) from one input to one output."""
+    import numpy as np
+
+    from powerbond.analysis import frequency_response
+
+    if not (0 < low < high) or points < 2:
+        raise ModelError("--from, --to: need 0 < from < to and at least 2 points")
+    loaded = _load(model)
+    linear = loaded.linearize(params=_assignments(sets, "--set"))
+    frequencies = np.logspace(np.log10(low), np.log10(high), points)
+    magnitude, phase = frequency_response(linear, input_name, output_name, frequencies)
+    peak = int(np.argmax(magnitude))
+    click.echo(f"{loaded.name}: {output_name} / {input_name}: peak |H| = {magnitude[peak]:.6g} at "
+               f"{frequencies[peak]:.4g} Hz; |H| = {magnitude[0]:.6g} at {low:g} Hz, {magnitude[-1]:.6g} at {high:g} Hz")
+    if out:
+        import pandas as pd
+
+        pd.DataFrame({"frequency_hz": frequencies, "magnitude": magnitude, "phase_deg": phase}).to_csv(
+            out, index=False, float_format="%.10g")
+    if plot:
+        from powerbond.simulation.plot import bode_plot
+
+        bode_plot(frequencies, magnitude, phase, plot, title=f"{loaded.name}: {output_name} / {input_name}")
+
+
 def _write(result, *, out, bonds, plot, signals, title):
     if out:
         result.write(out, bonds=bonds)

@@ -1,5 +1,7 @@
-"""Analysis of a model's behaviour around an operating point: linear modes."""
+"""Analysis of a model's behaviour around an operating point: modes, frequency response, transfer
+functions, python-control objects, LQR."""
 
+from .linear import frequency_response, lqr, to_control, transfer_function
 from .modes import Mode, modes
 
-__all__ = ["Mode", "modes"]
+__all__ = ["Mode", "frequency_response", "lqr", "modes", "to_control", "transfer_function"]

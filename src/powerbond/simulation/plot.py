@@ -34,3 +34,24 @@ def plot_result(result: Result, path: str | Path, *, signals: list[str] | None =
     figure.savefig(path, dpi=110)
     plt.close(figure)
     return path
+
+
+def bode_plot(frequencies_hz, magnitude, phase_deg, path, *, title: str = ""):
+    """Magnitude (log-log) and phase [deg] over frequency [Hz], written to ``path``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(8, 6))
+    top.loglog(frequencies_hz, magnitude)
+    top.set_ylabel("|H|")
+    top.grid(alpha=0.3, which="both")
+    bottom.semilogx(frequencies_hz, phase_deg)
+    bottom.set_ylabel("phase [deg]")
+    bottom.set_xlabel("frequency [Hz]")
+    bottom.grid(alpha=0.3, which="both")
+    top.set_title(title)
+    figure.tight_layout()
+    figure.savefig(path, dpi=110)
+    plt.close(figure)
