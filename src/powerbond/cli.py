@@ -255,6 +255,23 @@ def reduce(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, b
 
 @main.command()
 @model_argument
+@run_options
+@click.option("--threshold", type=float, required=True, help="Cut bonds below this share of their junction's activity.")
+@click.option("--out", type=click.Path(file_okay=False), required=True, help="Directory for the subsystems' files.")
+@guarded
+def partition(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, threshold, out):
+    """Split MODEL where a bond carries little of its junction's activity (one-way coupling)."""
+    from powerbond.reduction.partition import run_partition
+
+    if not 0 < threshold < 1:
+        raise ModelError(f"--threshold {threshold:g}: a share between 0 and 1")
+    settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
+    done = run_partition(_load(model), threshold=threshold, out=out, t_end=settings.pop("t_end"), settings=settings)
+    click.echo(done.summary)
+
+
+@main.command()
+@model_argument
 @set_option
 @click.option("--at", multiple=True, metavar="STATE=VALUE", help="Operating point: a state's value (repeatable).")
 @click.option("--time", type=float, default=0.0, show_default=True, help="Time of the operating point [s].")
