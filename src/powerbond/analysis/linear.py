@@ -8,8 +8,9 @@ sources by name, outputs the one-port efforts and flows ``NAME.e`` / ``NAME.f``)
 * ``to_control``: a ``control.StateSpace`` with the states', inputs' and outputs' names (python-control
   allows no '.' in a signal name: ``body.f`` becomes ``body_f``);
 * ``transfer_function``: the ``control.TransferFunction`` from one input to one output;
-* ``lqr``: the state feedback u = −K x minimising ∫ (xᵀQx + uᵀRu) dt for chosen inputs
-  (``control.lqr``: the continuous algebraic Riccati equation).
+* ``lqr``: the state feedback u = −K x minimising ∫ (xᵀQx + uᵀRu + 2xᵀNu) dt for chosen inputs
+  (``control.lqr``: the continuous algebraic Riccati equation); ``output_weights`` builds Q, R, N
+  from weights on outputs (a body acceleration, a suspension travel).
 """
 
 from __future__ import annotations
@@ -62,12 +63,32 @@ def transfer_function(linear, input_name: str, output_name: str):
                                     outputs=[output_name.replace(".", "_")]))
 
 
-def lqr(linear, *, inputs, Q, R) -> np.ndarray:
-    """The gain K (one row per input in ``inputs``) of u = −K x for weights ``Q`` (n × n) and ``R``."""
+def lqr(linear, *, inputs, Q, R, N=None) -> np.ndarray:
+    """The gain K (one row per input in ``inputs``) of u = −K x minimising ∫ xᵀQx + uᵀRu + 2xᵀNu dt."""
     import control
 
     columns = [_index(linear.inputs, name, "input") for name in inputs]
     B = np.asarray(linear.B, dtype=float)[:, columns]
-    K, _, _ = control.lqr(np.asarray(linear.A, dtype=float), B, np.asarray(Q, dtype=float),
-                          np.atleast_2d(np.asarray(R, dtype=float)))
+    Q, R = np.asarray(Q, dtype=float), np.atleast_2d(np.asarray(R, dtype=float))
+    weights = ((Q + Q.T) / 2, (R + R.T) / 2)  # symmetric to the last bit, as the Riccati solver demands
+    if N is not None:
+        weights += (np.asarray(N, dtype=float),)
+    K, _, _ = control.lqr(np.asarray(linear.A, dtype=float), B, *weights)
     return np.asarray(K)
+
+
+def output_weights(linear, *, inputs, weights: dict[str, float]):
+    """(Q, R, N) that put ``weights[name]`` on the square of each output ``name`` (y = C x + D u)
+    among the chosen ``inputs``: Q = Σ w CᵀC, R = Σ w DᵀD, N = Σ w CᵀD — an acceleration, which
+    depends on the actuator forces, adds to R and N."""
+    columns = [_index(linear.inputs, name, "input") for name in inputs]
+    n, m = len(linear.states), len(columns)
+    Q, R, N = np.zeros((n, n)), np.zeros((m, m)), np.zeros((n, m))
+    for name, weight in weights.items():
+        o = _index(linear.outputs, name, "output")
+        c = np.asarray(linear.C, dtype=float)[o:o + 1, :]
+        d = np.asarray(linear.D, dtype=float)[o:o + 1, columns]
+        Q += weight * c.T @ c
+        R += weight * d.T @ d
+        N += weight * c.T @ d
+    return (Q + Q.T) / 2, (R + R.T) / 2, N
