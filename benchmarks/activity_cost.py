@@ -48,11 +48,11 @@ def main(argv=None) -> int:
     for label, model in (("half car", powerbond.load(REPO / "examples" / "half_car.yaml")),
                          ("chain N=50", powerbond.Model(models.build_chain_graph(50)))):
         model.compiled()
-        model.compiled(activity=True)
+        model.compiled(activity="elements")
         plain = best(lambda: model.simulate(t_end, **options), 3)
         ranked = best(lambda: model.activity(t_end, **options), 3)
         states = len(model.compiled().state_names)
-        extra = len(model.compiled(activity=True).state_names) - states
+        extra = len(model.compiled(activity="elements").state_names) - states
         rows.append((label, states, extra, plain, ranked))
         print(f"{label}: simulate {plain:.4f} s, activity {ranked:.4f} s", file=sys.stderr)
     lines = ["| model | states | activity states | simulate [s] | activity [s] | ratio |", "|---|---|---|---|---|---|"]

@@ -28,7 +28,7 @@ def test_activities_of_a_pushed_damped_mass_match_the_closed_form():
     a_mass = M * v_end**2 / 2
     a_drag = F**2 / CD * (T - 2 * tau * (1 - math.exp(-T / tau)) + tau / 2 * (1 - math.exp(-2 * T / tau)))
     a_push = F * F / CD * (T - tau * (1 - math.exp(-T / tau)))
-    ranked = pushed_mass().activity(T, method="rk4", dt=1e-3)
+    ranked = pushed_mass().activity(T, method="rk4", dt=1e-3, bonds=True)
     values = {name: value for name, _, value in ranked.elements}
     assert values["mass"] == pytest.approx(a_mass, rel=1e-10)
     assert values["drag"] == pytest.approx(a_drag, rel=1e-10)

@@ -14,7 +14,7 @@ SEAT = "examples/quarter_car_seat.yaml"
 
 def test_the_seat_is_cut_from_the_body_and_driven_by_its_velocity():
     model = powerbond.load(SEAT)
-    split = partition(model.graph, model.activity(), threshold=0.01)
+    split = partition(model.graph, model.activity(bonds=True), threshold=0.01)
     (cut,) = split.cuts
     assert (cut.junction, cut.far) == ("body_v", "seat_f") and cut.share < 0.01
     driving, driven = split.subsystems
@@ -35,7 +35,7 @@ def test_the_subsystems_run_separately_match_the_whole_model(tmp_path):
 
 def test_a_strongly_coupled_model_is_not_split(tmp_path):
     model = powerbond.load("examples/half_car.yaml")
-    split = partition(model.graph, model.activity(10.0), threshold=0.01)
+    split = partition(model.graph, model.activity(10.0, bonds=True), threshold=0.01)
     assert len(split.subsystems) == 1
 
 

@@ -209,7 +209,7 @@ def activity(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs,
         raise ModelError(f"--out {out}: the activity table is written as .csv")
     loaded = _load(model)
     settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
-    ranked = loaded.activity(settings.pop("t_end"), **settings)
+    ranked = loaded.activity(settings.pop("t_end"), bonds=bool(bonds_out), **settings)
     click.echo(ranked.text())
     if out:
         ranked.write(out)

@@ -62,6 +62,7 @@ class CSourceWriter:
             "#include <string.h>",
             f"#define PB_NX {nx}",
             f"#define PB_NXA {max(nx, 1)}",
+            f"#define PB_NXF {nx - prog.n_quadratures}",
             f"#define PB_NY {ny}",
             f"#define PB_NYA {max(ny, 1)}",
             f"#define PB_NP {len(prog.parameters)}",

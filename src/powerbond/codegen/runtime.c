@@ -250,7 +250,8 @@ static int pb_finite_state(const double *x) {
     return 1;
 }
 
-/* One step of length h from ta to tb; x is overwritten only on success. s: 6 NX scratch + NX*NX. */
+/* One step of length h from ta to tb; x is overwritten only on success. s: 6 NX scratch + NX*NX.
+ * The last PB_NX - PB_NXF states are quadratures nothing reads (activities): the RK4 stages skip them. */
 static int pb_step(int method, double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
     double h = tb - ta;
     double lo = nextafter(ta, HUGE_VAL), hi = nextafter(tb, -HUGE_VAL);
@@ -260,11 +261,11 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
     if (method == 0) {
         double tm = pb_clamp(ta + 0.5 * h, lo, hi);
         if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
-        for (int i = 0; i < PB_NX; ++i) xt[i] = x[i] + 0.5 * h * k1[i];
+        for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + 0.5 * h * k1[i];
         if ((rc = pb_rhs_impl(tm, xt, p, k2, work))) return rc;
-        for (int i = 0; i < PB_NX; ++i) xt[i] = x[i] + 0.5 * h * k2[i];
+        for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + 0.5 * h * k2[i];
         if ((rc = pb_rhs_impl(tm, xt, p, k3, work))) return rc;
-        for (int i = 0; i < PB_NX; ++i) xt[i] = x[i] + h * k3[i];
+        for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + h * k3[i];
         if ((rc = pb_rhs_impl(hi, xt, p, k4, work))) return rc;
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     } else if (method == 1) {

@@ -82,6 +82,8 @@ class Program:
     parameter_names: tuple[str, ...] = field(default=())
     events: tuple[EventCode, ...] = ()
     discrete_names: tuple[str, ...] = ()
+    #: The last ``n_quadratures`` states are integrals nothing in the program reads (activities).
+    n_quadratures: int = 0
 
     @property
     def implicit_blocks(self) -> tuple[ImplicitBlock, ...]:

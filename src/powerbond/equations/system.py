@@ -17,7 +17,7 @@ from powerbond.causality import Causality, IncompleteCausality, assign_causality
 from powerbond.errors import ModelError, Problem
 from powerbond.graph import BondGraph, Kind
 
-from .activity import activity_quadratures
+from .activity import LEVELS, activity_quadratures
 from .breakpoints import find_breakpoints
 from .dependent import UnsupportedDependent, dependent_nodes, resolve
 from .derive import CausalForm
@@ -78,20 +78,24 @@ class Equations:
         return {f"{name}.{str(symbol).rsplit('.', 1)[-1]}": assigned[symbol] for name, symbol in self.form.inputs.items()}
 
 
-def derive_equations(graph: BondGraph, *, activity: bool = False) -> Equations:
+def derive_equations(graph: BondGraph, *, activity: str | None = None) -> Equations:
     """Causality, assignments, loops, dependent storage, outputs → :class:`Equations`.
 
     The graph must be valid (``graph.check()``, as :class:`~powerbond.Model` does on creation).
-    With ``activity`` the program also integrates every element's and bond's activity
-    ∫|e·f| dt (``activity.py``).
+    With ``activity`` ("elements" or "bonds") the program also integrates the one-port elements'
+    (and the junction bonds') activity ∫|e·f| dt (``activity.py``).
     """
     causality, form, steps, loops = _causal_steps(graph)
 
     storage = [s for s in form.storage.values() if s.integral]
     states = [s.symbol for s in storage] + [form.signals[name] for name in form.signal_rates]
     derivatives = [s.received for s in storage] + list(form.signal_rates.values())
+    quadratures = []
     if activity:
-        for symbol, rate in activity_quadratures(graph, form):
+        if activity not in LEVELS:
+            raise ValueError(f"activity must be one of {LEVELS}, not {activity!r}")
+        quadratures = activity_quadratures(graph, form, bonds=activity == "bonds")
+        for symbol, rate in quadratures:
             states.append(symbol)
             derivatives.append(rate)
     outputs = _outputs(graph, form)
@@ -115,6 +119,7 @@ def derive_equations(graph: BondGraph, *, activity: bool = False) -> Equations:
         parameter_names=tuple(runtime),
         events=tuple(friction_events(form) + model_events(form)),
         discrete_names=tuple(form.discrete),
+        n_quadratures=len(quadratures),
     )
     return Equations(graph, causality, form, program, loops)
 

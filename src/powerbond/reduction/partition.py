@@ -37,7 +37,10 @@ class Partition:
 
 
 def find_cuts(graph: BondGraph, activity, *, threshold: float) -> list[tuple[str, object, float]]:
-    """(junction, bond, share) for every junction-to-junction (or two-port) bond below ``threshold``."""
+    """(junction, bond, share) for every junction-to-junction (or two-port) bond below ``threshold``;
+    ``activity`` must hold the bonds' activities (``Model.activity(bonds=True)``)."""
+    if not activity.bonds:
+        raise ValueError("partitioning needs the bonds' activities: Model.activity(..., bonds=True)")
     bond_activity = dict(activity.bonds)
     found = []
     for name, element in graph.elements.items():
@@ -177,7 +180,7 @@ def run_partition(model, *, threshold: float, out, t_end=None, settings: dict) -
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    activity = model.activity(t_end, **settings)
+    activity = model.activity(t_end, bonds=True, **settings)
     whole = model.simulate(t_end, **settings)
     split = partition(model.graph, activity, threshold=threshold)
     files, agreements, runs = [], [], []

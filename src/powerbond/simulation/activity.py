@@ -32,6 +32,7 @@ class Activity:
     t_end: float
     elements: tuple[tuple[str, str, float], ...]  # (name, kind, activity), most active first
     sources: tuple[tuple[str, float], ...]
+    #: every bond's activity (empty unless asked for: ``Model.activity(bonds=True)``)
     bonds: tuple[tuple[str, float], ...]
 
     @property
@@ -102,16 +103,17 @@ class Activity:
 
 
 def rank(model, result) -> Activity:
-    """The :class:`Activity` of ``result``, a run of ``model`` with ``activity=True``."""
+    """The :class:`Activity` of ``result``, a run of ``model`` with ``activity="elements"`` or ``"bonds"``."""
     final = {name[len(PREFIX):]: float(result.states[-1, i]) for i, name in enumerate(result.state_names)
              if name.startswith(PREFIX)}
     graph = model.graph
     ranked = sorted(((name, e.kind.value, final[name]) for name, e in graph.elements.items() if e.kind in RANKED),
                     key=lambda row: (-row[2], row[0]))
     sources = tuple((name, final[name]) for name, e in graph.elements.items() if e.kind.is_source)
-    def of_bond(bond) -> float:  # a one-port element's bond carries that element's activity
+    def of_bond(bond) -> float | None:  # a one-port element's bond carries that element's activity
         ends = [end for end in (bond.tail, bond.head) if graph.elements[end].kind.is_one_port]
-        return final[ends[0]] if ends else final[f"bond{bond.index + 1}"]
+        return final[ends[0]] if ends else final.get(f"bond{bond.index + 1}")
 
-    bonds = tuple((f"bond{b.index + 1}", of_bond(b)) for b in graph.bonds)
+    every = [(f"bond{b.index + 1}", of_bond(b)) for b in graph.bonds]
+    bonds = tuple(every) if all(value is not None for _, value in every) else ()
     return Activity(model.name, float(result.t[-1]), tuple(ranked), sources, bonds)

@@ -59,9 +59,9 @@ class Model:
         return self.graph.name
 
     # -- derivation ---------------------------------------------------------------------------
-    def equations(self, *, activity: bool = False):
+    def equations(self, *, activity: str | None = None):
         """The derived :class:`~powerbond.equations.Equations` (causality, program, report); cached.
-        With ``activity`` the program also integrates every element's and bond's ∫|P| dt."""
+        With ``activity`` ("elements", "bonds") the program also integrates the ∫|P| dt."""
         if activity not in self._equations:
             from powerbond.equations import derive_equations
 
@@ -79,17 +79,17 @@ class Model:
     @cached_property
     def key(self) -> str:
         """Content hash of the structure and laws (parameter values excluded)."""
-        return self._key(activity=False)
+        return self._key(activity=None)
 
-    def _key(self, *, activity: bool) -> str:
+    def _key(self, *, activity: str | None) -> str:
         text = json.dumps({"graph": self.graph.canonical(), "code": code_fingerprint(), "activity": activity},
                           sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:32]
 
-    def compiled(self, *, backend: str = "auto", activity: bool = False):
+    def compiled(self, *, backend: str = "auto", activity: str | None = None):
         """The compiled right-hand side (C where a compiler exists, else Python, with a warning);
-        with ``activity``, the variant that also integrates the activities."""
-        key = self._key(activity=True) if activity else self.key
+        with ``activity`` ("elements", "bonds"), the variant that also integrates the activities."""
+        key = self._key(activity=activity) if activity else self.key
         if (backend, activity) not in self._compiled:
             from powerbond.codegen import load_cached
             from powerbond.codegen.compile import find_compiler
@@ -164,13 +164,13 @@ class Model:
     def simulate(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto",
-                 inputs: dict[str, Table] | None = None, activity: bool = False) -> Result:
+                 inputs: dict[str, Table] | None = None, activity: str | None = None) -> Result:
         """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up.
 
         ``inputs`` replaces the data of the model's inputs (``{name: Table}``, e.g. from
         :func:`powerbond.modelfile.csv_input.read_column`) without recompiling. With ``activity``
-        the states also hold every element's and bond's activity ``activity:NAME`` (∫|P| dt, J);
-        :func:`powerbond.analysis.activity` ranks them."""
+        ("elements", or "bonds" for the junction bonds too) the states also hold the activities
+        ``activity:NAME`` (∫|P| dt, J); :meth:`activity` ranks them."""
         from .integrate import FIXED, METHODS, integrate
 
         settings = self.settings
@@ -199,13 +199,15 @@ class Model:
     def activity(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto",
-                 inputs: dict[str, Table] | None = None):
+                 inputs: dict[str, Table] | None = None, bonds: bool = False):
         """Every energy element's activity ∫|P| dt over a run, ranked (:class:`~powerbond.simulation.activity.Activity`);
-        the options are :meth:`simulate`'s. A failed run raises :class:`SimulationError`."""
+        with ``bonds`` every bond's too (for partitioning). The options are :meth:`simulate`'s; a
+        failed run raises :class:`SimulationError`."""
         from .activity import rank
 
         result = self.simulate(t_end, dt=dt, method=method, params=params, output_dt=output_dt, rtol=rtol,
-                               atol=atol, backend=backend, inputs=inputs, activity=True)
+                               atol=atol, backend=backend, inputs=inputs,
+                               activity="bonds" if bonds else "elements")
         return rank(self, result)
 
     def _result(self, system, run) -> Result:
