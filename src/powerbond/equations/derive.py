@@ -21,6 +21,7 @@ tables' data offsets are run-time parameters (events change the former).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import sympy
 
@@ -157,7 +158,7 @@ class CausalForm:
 
         convert = to_sympy_condition if condition else to_sympy
         try:
-            return convert(expr, symbol_for, functions=self._table_calls())
+            return convert(expr, symbol_for, functions=self.table_calls)
         except (ValueError, TypeError) as error:
             raise ModelError(Problem(f"cannot use this expression: {error}", where, line)) from None
 
@@ -165,7 +166,9 @@ class CausalForm:
         """Input ``name`` at time t: its table looked up at ``t``."""
         return Lookup1(self.time, self.offsets[input_offset_name(name)])
 
-    def _table_calls(self) -> dict:
+    @cached_property
+    def table_calls(self) -> dict:
+        """Each table's name → the builder of its lookup call (for ``to_sympy(functions=…)``)."""
         calls = {}
         for name, table in self.graph.tables.items():
             offset = self.offsets[table_offset_name(name)]

@@ -29,7 +29,7 @@ def model_events(form: CausalForm) -> list[EventCode]:
         if isinstance(condition, Compare):
             left = form.convert(condition.first, f"{where}, when", event.line)
             right = form.convert(condition.rest[0], f"{where}, when", event.line)
-            value, direction = (left - right, 1) if condition.ops[0] in (">", ">=") else (right - left, 1)
+            value, direction = (left - right if condition.ops[0] in (">", ">=") else right - left), 1
         else:
             value, direction = form.convert(condition, f"{where}, when", event.line), DIRECTION[event.direction]
         if value.free_symbols <= constant:

@@ -26,7 +26,7 @@ import sympy
 
 from powerbond.errors import ModelError, Problem
 
-from .derive import CausalForm, Friction, Node
+from .derive import CausalForm, Node
 from .jacobian import partial
 from .program import EventCode, Step
 from .dependent import resolve
@@ -91,5 +91,3 @@ def friction_events(form: CausalForm) -> list[EventCode]:
                                 ((f.stuck, start_stuck), (f.direction, start_direction)), initial=True))
     return events
 
-
-__all__ = ["Friction", "friction_events", "hold_nodes"]

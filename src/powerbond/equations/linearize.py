@@ -128,7 +128,7 @@ def _scalar_root(function, label: str) -> float:
     raise SimulationError(f"cannot solve the implicit equations of {label} at the operating point")
 
 
-def _block(block: ImplicitBlock, values: dict, grads: dict, gradient, _number) -> None:
+def _block(block: ImplicitBlock, values: dict, grads: dict, gradient, number) -> None:
     """Solve the block at the point, then differentiate it implicitly."""
     resolved: dict = {}
     for inner in block.inner:
@@ -138,11 +138,11 @@ def _block(block: ImplicitBlock, values: dict, grads: dict, gradient, _number) -
 
     def equations_at(guess):
         point = {**values, **{u: sympy.Float(float(g)) for u, g in zip(unknowns, guess)}}
-        return [_number(r, point) for r in residuals]
+        return [number(r, point) for r in residuals]
 
     def jacobian_at(guess):
         point = {**values, **{u: sympy.Float(float(g)) for u, g in zip(unknowns, guess)}}
-        return np.array([[_number(d, point) for d in row] for row in block.jacobian])
+        return np.array([[number(d, point) for d in row] for row in block.jacobian])
 
     solution = root(equations_at, np.zeros(len(unknowns)), jac=jacobian_at, method="lm")
     if solution.success:
@@ -152,7 +152,7 @@ def _block(block: ImplicitBlock, values: dict, grads: dict, gradient, _number) -
     else:
         raise SimulationError(f"cannot solve the implicit equations of {block.label} at the operating point")
     guess = {u: sympy.Float(float(g)) for u, g in zip(unknowns, point)}
-    r_u = np.array([[_number(d, {**values, **guess}) for d in row] for row in block.jacobian])
+    r_u = np.array([[number(d, {**values, **guess}) for d in row] for row in block.jacobian])
     r_w = np.array([gradient(r, guess) for r in residuals])
     try:
         du = -np.linalg.solve(r_u, r_w)

@@ -86,7 +86,18 @@ def derive_equations(graph: BondGraph, *, activity: str | None = None) -> Equati
     (and the junction bonds') activity ∫|e·f| dt (``activity.py``).
     """
     causality, form, steps, loops = _causal_steps(graph)
+    return _package(graph, causality, form, steps, loops, activity=activity)
 
+
+def with_activity(equations: Equations, activity: str) -> Equations:
+    """``equations`` with the activity quadratures added (``derive_equations(…, activity=…)``
+    without deriving the causality and the ordered steps again)."""
+    return _package(equations.graph, equations.causality, equations.form, list(equations.program.steps),
+                    equations.loops, activity=activity)
+
+
+def _package(graph, causality, form, steps, loops, *, activity: str | None) -> Equations:
+    """States, derivatives, outputs, Jacobian, breakpoints and events of the ordered steps."""
     storage = [s for s in form.storage.values() if s.integral]
     states = [s.symbol for s in storage] + [form.signals[name] for name in form.signal_rates]
     derivatives = [s.received for s in storage] + list(form.signal_rates.values())

@@ -20,6 +20,7 @@ import numpy as np
 
 from powerbond.graph import Kind
 
+#: The activity states' prefix, as equations/activity.py names them (not imported: it needs sympy).
 PREFIX = "activity:"
 RANKED = (Kind.I, Kind.C, Kind.R)
 

@@ -232,9 +232,11 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows: 
                                                  "the solution is probably blowing up")
                 if not _finite(x_new):
                     return x_old, t_old, (t_old, "the state became non-finite (or |x| >= 1e150): the solution blew up")
-                dense = solver.dense_output() if t_new > t_old else (lambda _t, x=x_new: x)
                 g_new = system.events(t_new, x_new, p) if has_events else None
                 armed = _armed(system, g_old, g_new) if has_events else []
+                # the interpolant only where it is used: an event to locate or an output time passed
+                needed = armed or (idx < len(seg_times) and seg_times[idx] <= t_new)
+                dense = solver.dense_output() if needed and t_new > t_old else (lambda _t, x=x_new: x)
                 if armed:
                     t_hit = min(_locate(system, k, p, dense, t_old, g_old[0][k], t_new, g_new[0][k]) for k in armed)
                     x_hit = np.asarray(dense(t_hit), dtype=float) if t_hit < t_new else x_new

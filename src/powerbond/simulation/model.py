@@ -21,7 +21,7 @@ from powerbond.modelfile import SimulationSettings, load_graph
 
 from .result import Result
 
-ACTIVITY_PREFIX = "activity:"  # the state names of equations/activity.py (not imported: no sympy here)
+from .activity import PREFIX as ACTIVITY_PREFIX
 
 @cache
 def code_fingerprint() -> str:
@@ -63,9 +63,14 @@ class Model:
         """The derived :class:`~powerbond.equations.Equations` (causality, program, report); cached.
         With ``activity`` ("elements", "bonds") the program also integrates the ∫|P| dt."""
         if activity not in self._equations:
-            from powerbond.equations import derive_equations
+            if activity:  # the same causality and steps as the plain equations, with the quadratures
+                from powerbond.equations.system import with_activity
 
-            self._equations[activity] = derive_equations(self.graph, activity=activity)
+                self._equations[activity] = with_activity(self.equations(), activity)
+            else:
+                from powerbond.equations import derive_equations
+
+                self._equations[activity] = derive_equations(self.graph)
         return self._equations[activity]
 
     def causality(self):
