@@ -420,7 +420,7 @@ ports: [x]
 """)
     text = errors(path)
     assert "line 2: submodel 'a': a submodel is {file: FILE, parameters: {…}}, not text" in text
-    assert "line 3: submodel 'b': unknown key 'params' (known: file, parameters)" in text
+    assert "line 3: submodel 'b': unknown key 'params' (known: file, parameters, signals)" in text
     assert "line 4: submodel 'c', parameters: parameters must be a mapping of name: value, not a list" in text
     assert "line 5: submodel 'd', file: file must be text, not a list" in text
     assert "line 9: section 'ports': must be a mapping of name: {element: …, domain: …}" in text
@@ -477,3 +477,19 @@ bonds:
     text = errors(tmp_path / "pump.yaml")
     assert ("joins port 'shaft.hub_port' (rotational) to port 'line.inlet' (hydraulic): a bond joins ports of "
             "the same domain") in text
+
+
+def test_signal_inputs_of_an_instance_are_the_parents_expressions(tmp_path):
+    """A submodel's named expression is a signal input: the instance's ``signals:`` gives it an
+    expression of the parent's names (the injector's crank angle), a file of submodels only needs no
+    ``elements``; a state or an unknown signal is an error naming the instance."""
+    (tmp_path / "gain.yaml").write_text(
+        "signals: {u: 0, y: 2*u}\nelements: {src: {type: MSe, effort: y}, j: {type: '1'}, r: {type: R, resistance: 1}}\n"
+        "bonds: [[src, j], [j, r]]\n")
+    (tmp_path / "top.yaml").write_text(
+        "parameters: {a: 3}\nsignals: {w: a*t}\nsubmodels: {g: {file: gain.yaml, signals: {u: w + 1}}}\nbonds: []\n")
+    result = powerbond.load(tmp_path / "top.yaml").simulate(1.0)
+    assert np.allclose(result["g.r.f"], 2 * (3 * np.asarray(result["t"]) + 1))   # f = e/R = 2 (a t + 1)
+    (tmp_path / "bad.yaml").write_text("submodels: {g: {file: gain.yaml, signals: {v: 1}}}\nbonds: []\n")
+    with pytest.raises(ModelError, match=r"submodel 'g': 'v' is not a signal of gain \(its signals: u, y\)"):
+        load_graph(tmp_path / "bad.yaml")

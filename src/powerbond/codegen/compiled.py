@@ -17,7 +17,7 @@ import numpy as np
 from powerbond.errors import SimulationError
 
 #: Bumped whenever the generated ABI or the cache layout changes (stale cache entries are ignored).
-FORMAT_VERSION = 2
+FORMAT_VERSION = 3
 FIXED_METHODS = {"rk4": 0, "euler-si": 1}
 ERR_NONFINITE, ERR_SINGULAR, ERR_NOMEM, ERR_METHOD, ERR_ZENO = -1, -2, -3, -4, -5
 #: ``event_directions`` entry of an event applied once at the start.

@@ -59,14 +59,14 @@ def _step(mod, method, ta, tb, x, p, work):
         J, s = mod.jac_array(lo, x, p, work)
         if s:
             return s, x
-        n = len(x)
-        A = [[-h * float(v) for v in row] for row in J.tolist()] if n else []
+        n = mod.nxf  # the quadratures after them take z = f (as pb_step)
+        A = [[-h * float(v) for v in row[:n]] for row in J.tolist()[:n]]
         for i in range(n):
             A[i][i] += 1.0
         piv = _lu(A, 0.0)
         if piv is None:
             return ERR_SINGULAR, x
-        z = _lu_solve(A, piv, [float(v) for v in f])
+        z = _lu_solve(A, piv, [float(v) for v in f[:n]]) + [float(v) for v in f[n:]]
         xn = [xi + h * zi for xi, zi in zip(x, z)]
     else:
         return ERR_METHOD, x

@@ -244,6 +244,8 @@ class PythonModule:
         self._events, self._apply = namespace["events"], namespace["event_apply"]
         self._fail = namespace["event_fail"]
         self.nx, self.ny = int(meta["n_states"]), int(meta["n_outputs"])
+        #: the states before the quadratures (PB_NXF)
+        self.nxf = self.nx - int(meta.get("n_quadratures", 0))
         #: pb_event_direction: +1 rising, -1 falling, 0 both, 2 (INITIAL) applied once at the start
         self.directions = tuple(int(d) for d in namespace["EVENT_DIRECTIONS"])
         self.n_events = len(self.directions)

@@ -269,13 +269,15 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
         if ((rc = pb_rhs_impl(hi, xt, p, k4, work))) return rc;
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     } else if (method == 1) {
+        /* (I - h J) k = f over the states nothing but quadratures: the leading PB_NXF block of J,
+         * compacted in place; the quadratures take k = f(x) (forward Euler: an activity never falls) */
         double *A = s + 6 * PB_NX;
         if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
         if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
-        for (int i = 0; i < PB_NX * PB_NX; ++i) A[i] = -h * A[i];
-        for (int i = 0; i < PB_NX; ++i) A[i * PB_NX + i] += 1.0;
-        if (pb_lu(PB_NX, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
-        pb_lu_solve(PB_NX, A, piv, k1);
+        for (int i = 0; i < PB_NXF; ++i)
+            for (int j = 0; j < PB_NXF; ++j) A[i * PB_NXF + j] = (i == j ? 1.0 : 0.0) - h * A[i * PB_NX + j];
+        if (pb_lu(PB_NXF, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
+        pb_lu_solve(PB_NXF, A, piv, k1);
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
     } else {
         return PB_ERR_METHOD;

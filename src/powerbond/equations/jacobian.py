@@ -28,7 +28,8 @@ def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
             return rest * partial(holding[0], symbol)
     if expr.is_Pow and expr.base == symbol and symbol not in expr.exp.free_symbols:
         return expr.exp * symbol ** (expr.exp - 1)
-    return sympy.diff(expr, symbol)
+    # the slope of sign() and of a step is zero wherever it is defined: its DiracDelta goes
+    return sympy.diff(expr, symbol).replace(sympy.DiracDelta, lambda *_: sympy.Integer(0))
 
 
 def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: list[sympy.Symbol]

@@ -31,16 +31,20 @@ __all__ = ["DOMAINS", "Port", "instantiate", "resolve_ports"]
 
 def instantiate(parent: BondGraph, name: str, submodel: BondGraph, *,
                 parameters: Mapping[str, Expr | str | float] | None = None,
+                signals: Mapping[str, Expr | str | float] | None = None,
                 line: int | None = None) -> dict[str, Port]:
     """Add ``submodel`` to ``parent`` as the instance ``name``; its ports, as ``parent.ports`` now holds them.
 
     ``parameters`` redefines parameters of the submodel by name, each value an expression of the
-    *parent's* names (``{"k": "k_f", "c": 1500}``). ``line`` (the instance's line in the parent's
+    *parent's* names (``{"k": "k_f", "c": 1500}``). ``signals`` redefines signals of the submodel
+    (named expressions, not states) the same way, with any expression of the parent's names: its
+    signal inputs (``{"crank": "crank", "manifold": "map - p_atm"}``). ``line`` (the instance's line in the parent's
     file) goes with the problems raised here and with the redefined parameters. The submodel must
     be valid on its own (its own ports may lack their outside bond) and is not changed.
 
     Raises :class:`~powerbond.errors.ModelError` for a bad instance name, a name that is already
-    taken in ``parent``, an unknown parameter, or a submodel with problems of its own.
+    taken in ``parent``, an unknown parameter or signal (or a signal that is a state), or a submodel
+    with problems of its own.
     """
     where = f"submodel '{name}'"
     problem = _instance_name_problem(name)
@@ -52,6 +56,15 @@ def instantiate(parent: BondGraph, name: str, submodel: BondGraph, *,
         known = ", ".join(submodel.parameters) or "none"
         raise ModelError([Problem(f"'{key}' is not a parameter of {submodel.name} (its parameters: {known})",
                                   where, line) for key in unknown])
+    inputs = dict(signals or {})
+    bad = [Problem(f"'{key}' is not a signal of {submodel.name} (its signals: "
+                   f"{', '.join(k for k, s in submodel.signals.items() if not s.state) or 'none'})"
+                   if key not in submodel.signals else
+                   f"signal '{key}' of {submodel.name} is a state (der:): only named expressions can be given",
+                   where, line)
+           for key in inputs if key not in submodel.signals or submodel.signals[key].state]
+    if bad:
+        raise ModelError(bad)
     found = submodel.problems()
     if found:
         raise ModelError([Problem(f"in {submodel.name}: {p}", where, line) for p in found])
@@ -61,9 +74,10 @@ def instantiate(parent: BondGraph, name: str, submodel: BondGraph, *,
         raise ModelError(Problem(f"the instance's names are already taken in {parent.name}: {shown}", where, line))
     try:
         values = {key: as_expr(value) for key, value in overrides.items()}
+        given = {key: as_expr(value) for key, value in inputs.items()}
     except (TypeError, ValueError) as error:
-        raise ModelError(Problem(f"a parameter value: {error}", where, line)) from None
-    _copy(parent, name, submodel, values, line)
+        raise ModelError(Problem(f"a parameter or signal value: {error}", where, line)) from None
+    _copy(parent, name, submodel, values, given, line)
     return {key: port for key, port in parent.ports.items() if key.startswith(name + ".")}
 
 
@@ -151,7 +165,8 @@ def _clashes(parent: BondGraph, name: str, submodel: BondGraph) -> list[str]:
     return clash
 
 
-def _copy(parent: BondGraph, prefix: str, sub: BondGraph, overrides: dict[str, Expr], line: int | None) -> None:
+def _copy(parent: BondGraph, prefix: str, sub: BondGraph, overrides: dict[str, Expr], inputs: dict[str, Expr],
+          line: int | None) -> None:
     def named(own: str) -> str:
         return f"{prefix}.{own}"
 
@@ -170,6 +185,9 @@ def _copy(parent: BondGraph, prefix: str, sub: BondGraph, overrides: dict[str, E
     for table in sub.inputs.values():
         parent.add_input(replace(table, name=named(table.name)))
     for signal in sub.signals.values():
+        if signal.name in inputs:
+            parent.add_signal(Signal(named(signal.name), inputs[signal.name], line=line))
+            continue
         parent.add_signal(Signal(named(signal.name), rename(signal.expr), signal.state,
                                  None if signal.initial is None else rename(signal.initial), signal.line))
     for variable in sub.discrete.values():

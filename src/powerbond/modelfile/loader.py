@@ -200,7 +200,7 @@ def _sections() -> dict[str, Section]:
 
 #: Top-level sections, in the order they are read: name → handler.
 SECTIONS: dict[str, Section] = _sections()
-#: Sections a model file must have.
+#: Sections a model file must have (``elements`` may be left out when ``submodels`` gives them).
 REQUIRED = ("elements", "bonds")
 
 
@@ -256,7 +256,7 @@ def _read_sections(root: Map, build: Build) -> None:
         if entry.key not in SECTIONS:
             build.problem(f"unknown section (known: {', '.join(SECTIONS)})", f"section '{entry.key}'", entry.line)
     for key in REQUIRED:
-        if key not in root:
+        if key not in root and not (key == "elements" and "submodels" in root):
             build.problem(f"the model has no '{key}' section")
             build.unusable.add(key)
     for key, handler in SECTIONS.items():

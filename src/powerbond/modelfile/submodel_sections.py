@@ -26,7 +26,7 @@ from powerbond.graph.submodels import instantiate, resolve_ports
 from .yaml_nodes import Map, Node, Scalar, describe
 
 PORT_KEYS = ("element", "domain")
-INSTANCE_KEYS = ("file", "parameters")
+INSTANCE_KEYS = ("file", "parameters", "signals")
 
 
 def ports_section(node: Node, build) -> None:
@@ -96,31 +96,39 @@ def _instance(name: str, node: Node, line: int, build, loaded: dict) -> bool:
     if "file" not in node:
         build.problem("has no file (a submodel is {file: FILE, parameters: {…}})", where, line)
         return False
-    texts = _texts(node, INSTANCE_KEYS, where, build, optional=("parameters",), text_keys=("file",))
+    texts = _texts(node, INSTANCE_KEYS, where, build, optional=("parameters", "signals"), text_keys=("file",))
     if texts is None:
         return False
-    overrides = {}
-    values = node.get("parameters")
-    if values is not None:
-        if not isinstance(values, Map):
-            build.problem(f"parameters must be a mapping of name: value, not {describe(values)}",
-                          f"{where}, parameters", values.line)
-            return False
-        for first, again in values.duplicates():
-            build.problem(f"given twice (first on line {first.line})", f"{where}, parameter '{again.key}'",
-                          again.line)
-        for item in values.unique():
-            overrides[item.key] = build.expression(item.value, f"{where}, parameter '{item.key}'",
-                                                   what="a parameter")
+    overrides = _values(node, "parameters", "parameter", where, build)
+    inputs = _values(node, "signals", "signal", where, build)
+    if overrides is None or inputs is None:
+        return False
     submodel = _load(texts["file"], where, line, build, loaded)
     if submodel is None:
         return False
     try:
-        instantiate(build.graph, name, submodel, parameters=overrides, line=line)
+        instantiate(build.graph, name, submodel, parameters=overrides, signals=inputs, line=line)
     except ModelError as error:
         build.problems += error.problems
         return False
     return True
+
+
+def _values(node: Map, key: str, what: str, where: str, build) -> dict | None:
+    """The instance's ``parameters:`` or ``signals:`` as name → expression; None after a problem."""
+    values = node.get(key)
+    found = {}
+    if values is None:
+        return found
+    if not isinstance(values, Map):
+        build.problem(f"{key} must be a mapping of name: value, not {describe(values)}", f"{where}, {key}",
+                      values.line)
+        return None
+    for first, again in values.duplicates():
+        build.problem(f"given twice (first on line {first.line})", f"{where}, {what} '{again.key}'", again.line)
+    for item in values.unique():
+        found[item.key] = build.expression(item.value, f"{where}, {what} '{item.key}'", what=f"a {what}")
+    return found
 
 
 def _load(file: str, where: str, line: int, build, loaded: dict):

@@ -62,3 +62,18 @@ def reduce_model(model, activity, *, keep: float, pinned=()) -> Reduction:
     graph.description = (f"{model.name} reduced by MORA to {retained:.4f} of its activity (threshold {keep:g}); "
                          f"removed: {', '.join(removed) or 'nothing'}")
     return Reduction(keep, tuple(removed), tuple(pinned), protected, retained, graph)
+
+
+def breaking_removal(graph: BondGraph, removed) -> str | None:
+    """The element of ``removed`` (in removal order) whose removal first leaves a graph without
+    state equations (causal conflict, singular junction structure): removal is repeated one
+    element more at a time. None when every prefix derives (the failure is in the run)."""
+    from powerbond.equations import derive_equations
+
+    removed = list(removed)
+    for count in range(1, len(removed) + 1):
+        try:
+            derive_equations(remove_elements(graph, removed[:count]))
+        except ModelError:
+            return removed[count - 1]
+    return None

@@ -10,7 +10,7 @@ from powerbond.errors import ModelError, Problem, SimulationError
 from powerbond.graph import Kind
 
 from .compare import agreement, operation_count, timed_run
-from .mora import reduce_model
+from .mora import breaking_removal, reduce_model
 from .report import Row, summary_text, write_report
 
 
@@ -62,6 +62,7 @@ def reduce_sweep(model, *, keeps, pinned=(), outputs=None, out: Path, report: Pa
     for reduction in reductions:
         path = output_path(out, reduction.keep, several=len(keeps) > 1)
         header = (f"{reduction.graph.description}\nWritten by powerbond reduce; removal rules: docs/conventions.md §7.")
+        path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(dumps_graph(reduction.graph, model.settings, header=header), encoding="utf-8")
         row = Row(reduction.keep, str(path), reduction.retained, reduction.removed, len(reduction.graph.elements),
                   0, 0, float("nan"))
@@ -73,6 +74,9 @@ def reduce_sweep(model, *, keeps, pinned=(), outputs=None, out: Path, report: Pa
             row.seconds, run = timed_run(reduced, t_end, **settings)
         except (ModelError, SimulationError) as error:
             row.error = str(error).splitlines()[0]
+            culprit = breaking_removal(model.graph, reduction.removed) if isinstance(error, ModelError) else None
+            if culprit:
+                row.error += f" (it broke when {culprit} was removed)"
             continue
         runs[str(path)] = run
         row.agreements = [agreement(name, complete_run[name], run[name]) for name in chosen
