@@ -152,3 +152,29 @@ def test_dropping_the_regulator_spring_loses_the_rail_pressure_overshoot(finding
     assert "regulator.spring" in findings["MORA 97 %, B_R pinned"].removed
     assert findings["MORA 97 %, B_R pinned"].overshoot < 0.25 * complete
     assert findings["without k_R"].overshoot < 0.25 * complete   # the spring alone is the cause
+
+
+@pytest.mark.parametrize("part", sorted(PARTS.glob("*.yaml")), ids=lambda p: p.stem)
+def test_each_part_checks_and_runs_alone(part):
+    """Alone, a part's open ports are held (0-junction: no flow) or free (1-junction: no effort)."""
+    model = powerbond.load(part)
+    result = model.simulate(0.05, method="euler-si", dt=1e-5)
+    assert np.all(np.isfinite(result.states))
+    scale = max([1e-12] + [float(np.max(np.abs(result[name]))) for name in result.columns()
+                           if name.endswith(".power")])
+    assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
+
+
+def test_a_reduction_that_breaks_the_model_names_the_element(tmp_path):
+    """Unpinned, 97 % also removes the regulator's mass, damping and spring and then the damper
+    spring: the damper's preload and the regulator's reference both fix the rail pressure."""
+    from click.testing import CliRunner
+
+    from powerbond.cli import main
+
+    out = tmp_path / "reduced.yaml"
+    outcome = CliRunner().invoke(main, ["reduce", str(EXAMPLES / "fuel_system.yaml"), "--keep", "0.97",
+                                        "--out", str(out)])
+    assert outcome.exit_code == 1, outcome.output
+    assert "causal conflict" in outcome.output and "(it broke when damper.spring was removed)" in outcome.output
+    assert out.exists()   # written, and reported as failed
