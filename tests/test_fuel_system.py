@@ -178,3 +178,17 @@ def test_a_reduction_that_breaks_the_model_names_the_element(tmp_path):
     assert outcome.exit_code == 1, outcome.output
     assert "causal conflict" in outcome.output and "(it broke when damper.spring was removed)" in outcome.output
     assert out.exists()   # written, and reported as failed
+
+
+def test_partition_cuts_the_injectors_off_the_rail_and_keeps_their_timing():
+    """The injectors take < 1 % of their rail node's bond activity: a one-way coupling. The cut
+    subsystems keep the signals and events they use (the crank angle, each injector's timing)."""
+    from powerbond.reduction.partition import partition
+
+    model = powerbond.load(EXAMPLES / "fuel_system.yaml")
+    split = partition(model.graph, model.activity(bonds=True), threshold=0.01)
+    assert {f"inj{k}.nozzle" for k in range(1, 5)} <= {cut.far for cut in split.cuts}
+    for sub in split.subsystems:
+        if "inj1.valve" in sub.elements:
+            assert {"inj1.opening", "inj1.closing"} <= set(sub.events) and "crank" in sub.signals
+        powerbond.Model(sub).equations()

@@ -96,6 +96,7 @@ def partition(graph: BondGraph, activity, *, threshold: float) -> Partition:
         for tail, head in bonds:
             if tail in names:
                 sub.connect(tail, head)
+        _carry_signals(graph, sub, names)
         result.subsystems.append(sub)
     index_of = {k: rank for rank, k in enumerate(order)}
     for cut in cuts:
@@ -113,6 +114,40 @@ def partition(graph: BondGraph, activity, *, threshold: float) -> Partition:
         taker.add_input(Table(recorded, ((0.0, 1.0),), (0.0, 0.0)))  # replaced by the driving run's record
         result.drives.setdefault(driven, {})[recorded] = (driving, recorded)
     return result
+
+
+def _carry_signals(graph: BondGraph, sub: BondGraph, names: set[str]) -> None:
+    """Give ``sub`` the signals, discrete variables and events of ``graph`` that use only its
+    elements (through other signals too): a subsystem keeps its own injector timing."""
+    def elements_used(exprs, seen=frozenset()) -> set[str] | None:
+        used: set[str] = set()
+        for expr in exprs:
+            for name in expr.names():
+                base, _, variable = name.rpartition(".")
+                if name in graph.signals and name not in seen:
+                    inner = graph.signals[name]
+                    deeper = elements_used([inner.expr, *([inner.initial] if inner.initial is not None else [])],
+                                           seen | {name})
+                    used |= deeper
+                elif variable in ("e", "f", "p", "q") and base in graph.elements:
+                    used.add(base)
+        return used
+
+    def fits(exprs) -> bool:
+        return elements_used(exprs) <= names
+
+    for variable in graph.discrete.values():
+        sub.add_discrete(variable)
+    for item in graph.signals.values():
+        if fits([item.expr, *([item.initial] if item.initial is not None else [])]):
+            sub.add_signal(item)
+    for event in graph.events.values():
+        exprs = [event.condition, *(expr for _, expr in event.assignments),
+                 *([event.guard] if event.guard is not None else [])]
+        targets = {target.rpartition(".")[0] for target, _ in event.assignments if target not in graph.discrete
+                   and target not in graph.signals}
+        if fits(exprs) and targets <= names:
+            sub.add_event(event)
 
 
 def _fresh(name: str, taken) -> str:
