@@ -353,5 +353,42 @@ def draw(model, out):
     click.echo(f"{loaded.name}: drawn → {path}")
 
 
+@main.group()
+def vehicle():
+    """Vehicles over drive cycles (docs/vehicles.md)."""
+
+
+@vehicle.command("simulate")
+@click.option("--vehicle", "vehicle_name", default="sedan", show_default=True,
+              help="A built-in vehicle or a vehicle model file.")
+@click.option("--cycle", default="udds", show_default=True, help="udds, hwfet, us06, wltc3b or a CSV (t, speed).")
+@click.option("--out", type=click.Path(dir_okay=False), help="Write the time series: FILE.csv or FILE.parquet.")
+@click.option("--plot", type=click.Path(dir_okay=False), help="Plot speeds, engine speed, gear, pedals to FILE.png.")
+@click.option("--summary", "summary_path", type=click.Path(dir_okay=False), help="Write the summary as JSON.")
+@click.option("--dt", type=float, help="Fixed step [s] (default: the vehicle file's).")
+@guarded
+def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt):
+    """Run a vehicle over a drive cycle; print distance, fuel, L/100 km, mpg, speed error, shifts."""
+    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, simulate_vehicle
+
+    if out and not out.lower().endswith((".csv", ".parquet")):
+        raise ModelError(f"--out {out}: use a .csv or .parquet file")
+    loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt)
+    if out:
+        result.write(out, first=COLUMNS)
+    if plot:
+        from powerbond.simulation.plot import plot_result
+
+        plot_result(result, plot, signals=["v_ref", "vehicle_speed", "engine_speed", "gear", "throttle", "brake"],
+                    title=f"{loaded.name} over {summary.cycle}")
+    if summary_path:
+        with open(summary_path, "w", encoding="utf-8") as handle:
+            json.dump(summary.as_dict(), handle, indent=1)
+    click.echo(summary.text())
+    if summary.max_speed_error_mps > TRACE_TOLERANCE:
+        _fail(f"{loaded.name} does not follow {summary.cycle}: {summary.max_speed_error_mps:.3f} m/s off at "
+              f"t = {summary.max_speed_error_at_s:g} s (the EPA allows {TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
+
+
 if __name__ == "__main__":
     main()

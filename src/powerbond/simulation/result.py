@@ -76,10 +76,13 @@ class Result:
 
         return pd.DataFrame({name: self[name] for name in self.columns(bonds=bonds)})
 
-    def write(self, path: str | Path, *, bonds: bool = False) -> Path:
-        """Write CSV (``.csv``) or Parquet (``.parquet``)."""
+    def write(self, path: str | Path, *, bonds: bool = False, first: tuple[str, ...] = ()) -> Path:
+        """Write CSV (``.csv``) or Parquet (``.parquet``); the columns ``first`` lead, in that order."""
         path = Path(path)
         frame = self.to_dataframe(bonds=bonds)
+        if first:
+            leading = [name for name in first if name in frame.columns]
+            frame = frame[leading + [name for name in frame.columns if name not in leading]]
         if path.suffix.lower() == ".parquet":
             frame.to_parquet(path, index=False)
         elif path.suffix.lower() == ".csv":

@@ -1,0 +1,1 @@
+"""Vehicles: the part library assembled into cars, drive cycles, and the vehicle command."""

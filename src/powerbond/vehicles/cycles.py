@@ -1,0 +1,165 @@
+"""Drive cycles: a vehicle speed [m/s] over time [s], shipped with powerbond or read from a CSV file.
+
+Shipped (:data:`CYCLES`; sources in ``powerbond/data/cycles/README.md``): the EPA ``udds``, ``hwfet``
+and ``us06`` cycles and ``wltc3b`` (WLTC class 3b, UN ECE GTR No. 15), 1 s steps from t = 0.
+A CSV file of your own has a time column ``t`` or ``time`` [s] and one speed column ``speed``
+[m/s], ``speed_mph`` [mph] or ``speed_kmh`` [km/h] (names without case; other columns ignored).
+Times increase strictly without a gap (a step over 10 s or over 5 median steps); speeds are finite
+and not negative. Bad input raises :class:`~powerbond.errors.ModelError` naming the file and line.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from powerbond.errors import ModelError, Problem
+
+CYCLES = ("udds", "hwfet", "us06", "wltc3b")  #: the shipped cycles (``load_cycle`` takes them without case)
+TIME_NAMES = ("t", "time")  #: column names taken as time (without case)
+#: Speed columns and their factor to m/s (1 mph = 0.44704 m/s exactly, 1 km/h = 1/3.6 m/s).
+SPEED_COLUMNS = {"speed": 1.0, "speed_mph": 0.44704, "speed_kmh": 1 / 3.6}
+MAX_STEP, MAX_STEP_RATIO = 10.0, 5.0  #: a time step over 10 s or over 5 median steps is a gap
+
+
+@dataclass(frozen=True, eq=False)
+class Cycle:
+    """A drive cycle: ``speed`` [m/s] at ``time`` [s] (read-only float arrays, time increasing strictly)."""
+
+    name: str
+    time: np.ndarray
+    speed: np.ndarray
+
+    def __post_init__(self):  # read-only float copies
+        for field in ("time", "speed"):
+            object.__setattr__(self, field, np.array(getattr(self, field), dtype=float))
+            getattr(self, field).setflags(write=False)
+
+    @property
+    def duration(self) -> float:
+        """Last time minus first time [s]."""
+        return float(self.time[-1] - self.time[0])
+
+    @property
+    def distance(self) -> float:
+        """Distance driven [m]: the speed integrated over time by the trapezoid rule."""
+        return float(np.sum(np.diff(self.time) * (self.speed[1:] + self.speed[:-1])) / 2)
+
+    @property
+    def max_speed(self) -> float:
+        """Highest speed [m/s]."""
+        return float(np.max(self.speed))
+
+    def speed_at(self, t):
+        """Speed [m/s] at time(s) ``t`` [s], interpolated linearly; the end values outside the cycle."""
+        value = np.interp(t, self.time, self.speed)
+        return float(value) if np.ndim(value) == 0 else value
+
+
+def load_cycle(name_or_path: str | Path) -> Cycle:
+    """A shipped cycle by name (``"UDDS"``, ``"wltc3b"``, …) or the cycle in the CSV file at a path."""
+    if isinstance(name_or_path, str) and name_or_path.strip().lower() in CYCLES:
+        name = name_or_path.strip().lower()
+        shown = f"drive cycle '{name}' (powerbond/data/cycles/{name}.csv)"
+        text = (resources.files("powerbond") / "data" / "cycles" / f"{name}.csv").read_text("utf-8-sig")
+        return _parse(text, name=name, shown=shown)
+    path = Path(name_or_path)
+    shown = str(name_or_path)
+    if not path.exists() and isinstance(name_or_path, str) and path.suffix == "" and len(path.parts) == 1:
+        raise ModelError(f"unknown drive cycle '{name_or_path}': the shipped cycles are {', '.join(CYCLES)}; "
+                         "or give the path of a CSV file")
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise ModelError(f"no such file (looked for {path.resolve()})", source=shown) from None
+    except UnicodeDecodeError as error:
+        raise ModelError(f"not UTF-8 text ({error.reason} at byte {error.start})", source=shown) from None
+    except OSError as error:
+        raise ModelError(f"cannot read the file: {error.strerror or error}", source=shown) from None
+    return _parse(text, name=path.stem, shown=shown)
+
+
+def _parse(text: str, *, name: str, shown: str) -> Cycle:
+    reader = csv.reader(io.StringIO(text))
+    rows = [(reader.line_num, cells) for cells in ([c.strip() for c in r] for r in reader) if any(cells)]
+    if not rows:
+        raise ModelError("is empty", source=shown)
+    (first, header), *rows = rows
+    lower = [h.lower() for h in header]
+    columns = "columns: " + ", ".join(h or "(no name)" for h in header)
+    time_col = next((i for i, h in enumerate(lower) if h in TIME_NAMES), None)
+    speed_cols = [i for i, h in enumerate(lower) if h in SPEED_COLUMNS]
+    problems = []
+    if time_col is None:
+        problems.append(Problem(f"no time column 't' or 'time' ({columns})", line=first))
+    if not speed_cols:
+        problems.append(Problem(f"no speed column {', '.join(map(repr, SPEED_COLUMNS))} ({columns})", line=first))
+    elif len(speed_cols) > 1:
+        problems.append(Problem(f"more than one speed column ({', '.join(header[i] for i in speed_cols)}): "
+                                "keep one", line=first))
+    if not problems and len(rows) < 2:
+        problems.append(Problem(f"needs at least two lines of data, it has {len(rows)}", line=first))
+    if problems:
+        raise ModelError(problems, source=shown)
+    speed_col = speed_cols[0]
+    lines = np.array([n for n, _ in rows])
+    time = _numbers(rows, time_col, header, problems)
+    speed = _numbers(rows, speed_col, header, problems)
+    if speed is not None:
+        speed = speed * SPEED_COLUMNS[lower[speed_col]]
+        _first_bad(speed < 0, lines, problems, lambda i: f"column '{header[speed_col]}': speed "
+                   f"{rows[i][1][speed_col]} is negative")
+    if time is not None:
+        step = np.diff(time)
+        if _first_bad(np.r_[False, step <= 0], lines, problems, lambda i: f"column '{header[time_col]}': time "
+                      f"must increase strictly: {time[i - 1]:g} then {time[i]:g}") is None:
+            limit = min(MAX_STEP, MAX_STEP_RATIO * float(np.median(step)))
+            _first_bad(np.r_[False, step > limit], lines, problems, lambda i: f"column '{header[time_col]}': "
+                       f"gap in time: {step[i - 1]:g} s from t = {time[i - 1]:g} to t = {time[i]:g} s "
+                       f"(a step may be at most {MAX_STEP:g} s and {MAX_STEP_RATIO:g} times the median step, "
+                       f"{np.median(step):g} s)")
+    if problems:
+        raise ModelError(problems, source=shown)
+    return Cycle(name, time, speed)
+
+
+def _numbers(rows, column: int, header: list[str], problems: list[Problem]) -> np.ndarray | None:
+    """The column's cells as finite floats, or ``None`` after a problem naming the first bad cell."""
+    values, bad = [], []
+    for n, cells in rows:
+        text = cells[column] if column < len(cells) else ""
+        try:
+            value = float(text)
+        except ValueError:
+            value = None
+        if value is None or not np.isfinite(value):
+            bad.append((n, text, value))
+        values.append(value)
+    if not bad:
+        return np.array(values)
+    n, text, value = bad[0]
+    reason = "the cell is empty" if not text else f"{text!r} is not a {'finite ' if value is not None else ''}number"
+    problems.append(Problem(f"column '{header[column]}': {reason}{_more(len(bad), 'cell')}", line=n))
+    return None
+
+
+def _first_bad(mask: np.ndarray, lines: np.ndarray, problems: list[Problem], message) -> int | None:
+    """Add a problem at the first index where ``mask`` holds (``message(index)``); the index, or ``None``."""
+    where = np.flatnonzero(mask)
+    if where.size == 0:
+        return None
+    i = int(where[0])
+    problems.append(Problem(message(i) + _more(where.size, "line"), line=int(lines[i])))
+    return i
+
+
+def _more(count: int, what: str) -> str:
+    return f" (and {count - 1} more such {what}{'s' if count > 2 else ''})" if count > 1 else ""
+
+
+__all__ = ["CYCLES", "Cycle", "load_cycle"]

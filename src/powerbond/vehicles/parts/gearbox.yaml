@@ -1,0 +1,43 @@
+# Automatic gearbox (seed 000 §3.2.3): a ratio that changes at events, chosen by a shift schedule
+# of vehicle speed and throttle with hysteresis (upshift above up(gear, throttle), downshift below
+# down(gear, throttle) < up(gear - 1, throttle)). Ratios: a ZF 4HP16-like four-speed.
+#   w_out = w_in / ratio,  T_out = ratio T_in (an MTF of ratio 1/ratio: e_in = e_out / ratio)
+# Signal inputs: vehicle_speed [m/s], throttle (0..1).
+name: gearbox
+parameters:
+  r1: 2.719
+  r2: 1.487
+  r3: 1.000
+  r4: 0.717
+  J_out: 0.02       # output shaft and parking gear [kg m^2]
+tables:
+  up:   {x: [1, 2, 3], y: [0, 0.5, 1.0], values: [[4.5, 7.0, 12.0], [9.0, 14.0, 22.0], [14.0, 21.0, 32.0]]}   # [m/s]
+  down: {x: [2, 3, 4], y: [0, 0.5, 1.0], values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 24.0]]}   # [m/s]
+signals:
+  vehicle_speed: 0
+  throttle: 0
+discrete:
+  gear: 1
+  ratio: r1
+events:
+  upshift:
+    when: vehicle_speed > up(gear, throttle)
+    if: gear < 4
+    do: {gear: gear + 1, ratio: "r2 if gear == 1 else (r3 if gear == 2 else r4)"}
+  downshift:
+    when: vehicle_speed < down(gear, throttle)
+    if: gear > 1
+    do: {gear: gear - 1, ratio: "r1 if gear == 2 else (r2 if gear == 3 else r3)"}
+elements:
+  input_shaft:  {type: '1'}
+  gears:  {type: MTF, ratio: 1/ratio}
+  output_shaft: {type: '1'}
+  output_inertia: {type: I, inertia: J_out}
+bonds:
+  - [input_shaft, gears]
+  - [gears, output_shaft]
+  - [output_shaft, output_inertia]
+ports:
+  input:  {element: input_shaft, domain: rotational}
+  output: {element: output_shaft, domain: rotational}
+simulation: {t_end: 1}

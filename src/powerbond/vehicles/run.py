@@ -1,0 +1,110 @@
+"""A vehicle over a drive cycle: the model's driver follows the trace; fuel use and how well it followed.
+
+The vehicle files (``sedan.yaml``) take the cycle as two inputs, ``v_ref`` [m/s] and its slope
+``a_ref`` [m/s²] (central differences of the trace), and report the signals ``vehicle_speed``,
+``engine_speed``, ``gear``, ``fuel_rate`` [kg/s], ``throttle``, ``brake`` and ``manifold_pressure``
+[Pa]. Fuel is gasoline: 0.745 kg/L, lower heating value 43.4 MJ/kg (``FuelProperties``);
+L/100 km = 100 · litres / km, mpg (US) = 235.215 / (L/100 km).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from powerbond.errors import ModelError, Problem
+from powerbond.graph import Table
+
+from .cycles import Cycle, load_cycle
+
+#: Built-in vehicles: name → model file in this package.
+VEHICLES = {"sedan": "sedan.yaml"}
+#: The columns ``--out`` writes first (SI units), then every other signal.
+COLUMNS = ("t", "v_ref", "vehicle_speed", "engine_speed", "gear", "fuel_rate", "throttle", "brake",
+           "manifold_pressure")
+#: The EPA's tolerance on following a cycle's speed trace [m/s] (2 mph).
+TRACE_TOLERANCE = 2 * 0.44704
+
+
+@dataclass(frozen=True)
+class FuelProperties:
+    density: float = 0.745          # [kg/L]
+    heating_value: float = 43.4e6   # lower heating value [J/kg]
+
+
+@dataclass(frozen=True)
+class Summary:
+    """What a run over a cycle gave: distance, fuel, consumption, speed error, shifts."""
+
+    vehicle: str
+    cycle: str
+    distance_m: float
+    fuel_kg: float
+    fuel_l: float
+    fuel_energy_j: float
+    l_per_100km: float
+    mpg_us: float
+    max_speed_error_mps: float
+    max_speed_error_at_s: float
+    shifts: int
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+    def text(self) -> str:
+        followed = ("within" if self.max_speed_error_mps <= TRACE_TOLERANCE else "OUTSIDE")
+        return (f"{self.vehicle} over {self.cycle}: {self.distance_m / 1000:.3f} km, fuel {self.fuel_kg:.4f} kg "
+                f"({self.fuel_l:.3f} L), {self.l_per_100km:.2f} L/100 km = {self.mpg_us:.1f} mpg (US), "
+                f"{self.shifts} shifts\n  largest speed error {self.max_speed_error_mps:.3f} m/s at "
+                f"t = {self.max_speed_error_at_s:g} s ({followed} the EPA's 2 mph = {TRACE_TOLERANCE:.3f} m/s)")
+
+
+def vehicle_path(vehicle: str) -> Path:
+    """The model file of a built-in vehicle name, or ``vehicle`` itself as a path."""
+    if vehicle in VEHICLES:
+        return Path(str(resources.files("powerbond.vehicles").joinpath(VEHICLES[vehicle])))
+    path = Path(vehicle)
+    if not path.is_file():
+        raise ModelError(Problem(f"no built-in vehicle '{vehicle}' (built in: {', '.join(VEHICLES)}) "
+                                 "and no such file", "--vehicle"))
+    return path
+
+
+def cycle_inputs(cycle: Cycle) -> dict[str, Table]:
+    """``v_ref`` and ``a_ref`` (central differences) as input tables."""
+    time, speed = cycle.time, cycle.speed
+    slope = np.gradient(speed, time)
+    return {"v_ref": Table.of("v_ref", tuple(time), tuple(speed), source=cycle.name),
+            "a_ref": Table.of("a_ref", tuple(time), tuple(slope), source=cycle.name)}
+
+
+def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = FuelProperties()) -> Summary:
+    """Integrals by the trapezoid rule over the result's samples."""
+    t = np.asarray(result["t"])
+    speed = np.asarray(result["vehicle_speed"])
+    distance = float(np.trapezoid(speed, t))
+    fuel_kg = float(np.trapezoid(np.asarray(result["fuel_rate"]), t))
+    litres = fuel_kg / fuel.density
+    per_100km = 100.0 * litres / (distance / 1000.0) if distance > 0 else float("inf")
+    error = np.abs(speed - np.asarray(result["v_ref"]))
+    worst = int(np.argmax(error))
+    gears = np.asarray(result["gear"])
+    return Summary(vehicle, cycle.name, distance, fuel_kg, litres, fuel_kg * fuel.heating_value, per_100km,
+                   235.215 / per_100km if per_100km > 0 else float("inf"), float(error[worst]), float(t[worst]),
+                   int(np.count_nonzero(np.diff(gears))))
+
+
+def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: float | None = None,
+                     method: str | None = None, output_dt: float = 0.1, params: dict | None = None):
+    """Run ``vehicle`` (a built-in name or a model file) over ``cycle`` (a shipped name or a CSV);
+    returns ``(model, result, summary)``."""
+    from powerbond.simulation.model import load
+
+    trace = load_cycle(cycle)
+    model = load(vehicle_path(vehicle))
+    result = model.simulate(float(trace.duration), dt=dt, method=method, output_dt=output_dt, params=params,
+                            inputs=cycle_inputs(trace))
+    return model, result, summarize(result, vehicle=vehicle, cycle=trace)

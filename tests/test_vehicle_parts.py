@@ -1,0 +1,121 @@
+"""The vehicle part library and the built-in sedan: each part against a hand calculation, the
+sedan over UDDS against the cycle and the EPA's trace tolerance."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+import powerbond
+from powerbond.cli import main
+from powerbond.vehicles.run import TRACE_TOLERANCE, simulate_vehicle
+
+PARTS = Path(powerbond.__file__).parent / "vehicles" / "parts"
+
+
+@pytest.mark.parametrize("part", sorted(PARTS.glob("*.yaml")), ids=lambda p: p.stem)
+def test_each_part_runs_alone_and_keeps_its_power_balance(part):
+    result = powerbond.load(part).simulate(0.5, method="rk4", dt=1e-3)
+    scale = max([1e-9] + [float(np.max(np.abs(result[n]))) for n in result.columns() if n.endswith(".power")])
+    assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
+
+
+def test_engine_friction_is_seed_eq_3_9_and_throttle_flow_chokes():
+    model = powerbond.load(PARTS / "engine.yaml")
+    v = model.parameter_values()
+    result = model.simulate(0.3, method="rk4", dt=1e-3)
+    w = np.asarray(result["w"])
+    fmep = 0.456 * w ** 2 + 143.24 * w + 9.7e4          # [Pa], w > 10 rad/s here so tanh(w) = 1
+    assert np.allclose(result["friction.e"], v["V_d"] / (4 * math.pi) * fmep, rtol=1e-9)
+    # at idle the manifold is far below 0.528 p_0: the throttle is choked, m = C_d A p_0 / sqrt(R T_0) 0.6847
+    p_m = np.asarray(result["manifold_pressure"])
+    choked = p_m < 0.5 * v["p_0"]
+    flow = v["C_d"] * np.asarray(result["area"]) * v["p_0"] / math.sqrt(v["R_air"] * v["T_0"]) * 0.684731
+    assert choked.any()
+    assert np.allclose(np.asarray(result["throttle_body.f"])[choked], flow[choked], rtol=1e-5)
+
+
+def test_torque_converter_multiplies_torque_at_stall():
+    model = powerbond.load(PARTS / "torque_converter.yaml")
+    result = model.simulate(0.01, params={}, method="rk4", dt=1e-4)
+    # alone, both sides free: drive it from rest with the impeller spinning
+    graph = model.graph
+    assert graph.tables["torque_ratio"](0.0) == 2.0
+    sr = np.asarray(result["speed_ratio"])
+    assert np.allclose(result["stator.e"], np.interp(sr, [0, 0.5, 0.8, 0.85, 2.0], [2.0, 1.55, 1.1, 1.0, 1.0])
+                       * np.asarray(result["pump_torque"]))
+
+
+def test_body_coasts_down_by_its_road_load():
+    """At 25 m/s: m dv/dt = -(1/2 rho C_d A v^2 + C_rr m g)."""
+    model = powerbond.load(PARTS / "body.yaml")
+    v = model.parameter_values()
+    speed = 25.0
+    result = model.simulate(0.01, params={"v_0": speed}, method="rk4", dt=1e-4, output_dt=1e-3)
+    force = 0.5 * v["rho_a"] * v["C_d"] * v["A_f"] * speed ** 2 + v["C_rr"] * v["m"] * v["g"]
+    assert float(np.asarray(result["mass.e"])[0]) == pytest.approx(-force, rel=1e-6)
+
+
+@pytest.fixture(scope="module")
+def udds():
+    return simulate_vehicle("sedan", "udds")
+
+
+def test_the_sedan_follows_udds_within_the_epa_tolerance(udds):
+    _, result, summary = udds
+    assert summary.max_speed_error_mps <= TRACE_TOLERANCE
+    assert summary.distance_m == pytest.approx(11990, rel=0.005)        # the cycle's 7.45 mi
+    assert summary.fuel_l == pytest.approx(summary.fuel_kg / 0.745)
+    assert summary.mpg_us == pytest.approx(235.215 / summary.l_per_100km)
+    assert np.max(np.abs(result.power_balance())) < 1e-6 * np.max(np.abs(np.asarray(result["engine.combustion.power"])))
+
+
+def test_gearbox_shifts_on_its_schedule_with_hysteresis():
+    """Vehicle speed ramped up at 1 m/s^2 and back down, throttle 0.5: upshifts at up(g, 0.5) =
+    7, 14, 21 m/s, downshifts at down(g, 0.5) = 15, 9, 4.5 m/s on the way down."""
+    from powerbond.graph import BondGraph, Se, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+
+    gearbox, _ = load_graph(PARTS / "gearbox.yaml")
+    car = BondGraph("ramp")
+    instantiate(car, "box", gearbox, signals={"vehicle_speed": "t if t < 25 else 50 - t", "throttle": 0.5})
+    car.add(Se("engine", 0))
+    car.add(Se("load", 0))
+    car.connect("engine", "box.input")
+    car.connect("box.output", "load")
+    resolve_ports(car)
+    result = powerbond.Model(car).simulate(50.0, method="rk4", dt=1e-3, output_dt=0.1)
+    ups = [round(time, 6) for time, name in result.events if name == "box.upshift"]
+    downs = [round(time, 6) for time, name in result.events if name == "box.downshift"]
+    assert ups == pytest.approx([7.0, 14.0, 21.0], abs=1e-6)
+    assert downs == pytest.approx([50 - 15.0, 50 - 9.0, 50 - 4.5], abs=1e-6)
+
+
+def test_the_sedan_shifts_through_all_gears_over_udds(udds):
+    _, result, summary = udds
+    assert set(np.unique(np.asarray(result["gear"]))) == {1.0, 2.0, 3.0, 4.0}
+    assert summary.shifts == int(np.count_nonzero(np.diff(np.asarray(result["gear"]))))
+
+
+def test_vehicle_command_writes_summary_and_series(tmp_path):
+    summary, out = tmp_path / "s.json", tmp_path / "run.csv"
+    outcome = CliRunner().invoke(main, ["vehicle", "simulate", "--cycle", "hwfet", "--summary", str(summary),
+                                        "--out", str(out)])
+    assert outcome.exit_code == 0, outcome.output
+    data = json.loads(summary.read_text())
+    for key in ("distance_m", "fuel_kg", "fuel_l", "l_per_100km", "mpg_us", "max_speed_error_mps"):
+        assert key in data
+    header = out.read_text().splitlines()[0].split(",")
+    assert header[:9] == ["t", "v_ref", "vehicle_speed", "engine_speed", "gear", "fuel_rate", "throttle", "brake",
+                          "manifold_pressure"]
+
+
+def test_a_trace_the_car_cannot_follow_is_reported_with_where(tmp_path):
+    outcome = CliRunner().invoke(main, ["vehicle", "simulate", "--cycle", "us06", "--summary",
+                                        str(tmp_path / "s.json")])
+    assert outcome.exit_code == 1
+    assert "does not follow us06" in outcome.output and "at t = " in outcome.output
+    assert (tmp_path / "s.json").exists()   # what was computed is still written
