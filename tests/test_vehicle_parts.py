@@ -18,7 +18,11 @@ PARTS = Path(powerbond.__file__).parent / "vehicles" / "parts"
 
 @pytest.mark.parametrize("part", sorted(PARTS.glob("*.yaml")), ids=lambda p: p.stem)
 def test_each_part_runs_alone_and_keeps_its_power_balance(part):
-    result = powerbond.load(part).simulate(0.5, method="rk4", dt=1e-3)
+    model = powerbond.load(part)
+    result = model.simulate(0.5, method="rk4", dt=1e-3)
+    if not model.graph.elements:   # a driver: signals only
+        assert np.all(np.isfinite(np.asarray(result["throttle"])))
+        return
     scale = max([1e-9] + [float(np.max(np.abs(result[n]))) for n in result.columns() if n.endswith(".power")])
     assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
 
@@ -50,13 +54,107 @@ def test_torque_converter_multiplies_torque_at_stall():
 
 
 def test_body_coasts_down_by_its_road_load():
-    """At 25 m/s: m dv/dt = -(1/2 rho C_d A v^2 + C_rr m g)."""
+    """At 25 m/s: m dv/dt = -(1/2 rho C_d A v^2 + C_rr s_nd m g) (the driven tyres roll on their own)."""
     model = powerbond.load(PARTS / "body.yaml")
     v = model.parameter_values()
     speed = 25.0
     result = model.simulate(0.01, params={"v_0": speed}, method="rk4", dt=1e-4, output_dt=1e-3)
-    force = 0.5 * v["rho_a"] * v["C_d"] * v["A_f"] * speed ** 2 + v["C_rr"] * v["m"] * v["g"]
+    force = 0.5 * v["rho_a"] * v["C_d"] * v["A_f"] * speed ** 2 + v["C_rr"] * v["s_nd"] * v["m"] * v["g"]
     assert float(np.asarray(result["mass.e"])[0]) == pytest.approx(-force, rel=1e-6)
+
+
+def _driven_tyre(part: str, *, rim: float, road: float):
+    """The tyre between a rim speed and a road speed held constant (flow sources)."""
+    from powerbond.graph import BondGraph, Sf, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+
+    tyre, _ = load_graph(PARTS / f"{part}.yaml")
+    rig = BondGraph("rig")
+    instantiate(rig, "tyre", tyre, signals={"vehicle_speed": road})
+    rig.add(Sf("rim", rim))
+    rig.add(Sf("road", road))
+    rig.connect("rim", "tyre.rim")
+    rig.connect("road", "tyre.road")
+    resolve_ports(rig)
+    return powerbond.Model(rig).simulate(1.0, method="rk4", dt=1e-4, output_dt=1e-2)
+
+
+def test_magic_formula_tyre_settles_at_its_steady_slip_force():
+    """Rim 10.5 m/s over a road at 10 m/s: kappa = 0.05 after the relaxation (sigma / v = 0.03 s),
+    F = F_z D sin(C atan(B k - E (B k - atan(B k))))."""
+    result = _driven_tyre("tyre_magic", rim=10.5, road=10.0)
+    kappa, B, C, D, E, F_z = 0.05, 10.0, 1.9, 1.0, 0.97, 3700
+    force = F_z * D * math.sin(C * math.atan(B * kappa - E * (B * kappa - math.atan(B * kappa))))
+    assert float(result["tyre.slip"][-1]) == pytest.approx(kappa, rel=1e-6)
+    assert float(result["tyre.deflection.e"][-1]) == pytest.approx(force, rel=1e-6)
+    assert float(result["tyre.rolling_resistance.e"][-1]) == pytest.approx(0.010 * F_z, rel=1e-6)
+
+
+def test_burckhardt_tyre_settles_at_its_steady_slip_force():
+    """Burckhardt dry asphalt at kappa = 0.1: mu = 1.2801 (1 - e^(-2.399)) - 0.052 = 1.1119."""
+    result = _driven_tyre("tyre_burckhardt", rim=11.0, road=10.0)
+    mu = 1.2801 * (1 - math.exp(-23.99 * 0.1)) - 0.52 * 0.1
+    assert mu == pytest.approx(1.1119, abs=1e-4)
+    assert float(result["tyre.deflection.e"][-1]) == pytest.approx(3700 * mu, rel=1e-6)
+
+
+def test_open_differential_splits_the_torque_equally():
+    """Left wheel light, right wheel heavy: their shafts carry the same torque at every instant."""
+    from powerbond.graph import I, BondGraph, Se, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+
+    drive, _ = load_graph(PARTS / "final_drive.yaml")
+    rig = BondGraph("rig")
+    instantiate(rig, "fd", drive)
+    rig.add(Se("engine", 100.0))
+    rig.add(I("left", inertia=0.5))
+    rig.add(I("right", inertia=3.0))
+    rig.add(I("pinion", inertia=0.05))
+    from powerbond.graph import One
+    rig.add(One("shaft"))
+    rig.connect("engine", "shaft")
+    rig.connect("shaft", "pinion")
+    rig.connect("shaft", "fd.input")
+    rig.connect("fd.left", "left")
+    rig.connect("fd.right", "right")
+    resolve_ports(rig)
+    result = powerbond.Model(rig).simulate(1.0, method="rk4", dt=1e-4, output_dt=1e-2)
+    left = np.asarray(result["fd.shaft_left.e"]) + np.asarray(result["fd.damping_left.e"])
+    right = np.asarray(result["fd.shaft_right.e"]) + np.asarray(result["fd.damping_right.e"])
+    assert np.allclose(left, right, rtol=1e-9, atol=1e-9)
+    # the carrier's torque is R_FD times what reaches the pinion (the input less the pinion's inertia)
+    assert np.allclose(left + right, 3.945 * (100.0 - np.asarray(result["pinion.e"])), rtol=1e-6)
+
+
+def test_road_load_body_coasts_down_by_a_plus_bv_plus_cv2():
+    model = powerbond.load(PARTS / "body_roadload.yaml")
+    result = model.simulate(0.01, params={"v_0": 20.0}, method="rk4", dt=1e-4, output_dt=1e-3)
+    assert float(np.asarray(result["mass.e"])[0]) == pytest.approx(-(133.0 + 1.2 * 20 + 0.40 * 400), rel=1e-6)
+
+
+def test_a_vehicle_without_a_slot_or_with_a_part_on_the_wrong_ports_is_refused(tmp_path):
+    from powerbond.errors import ModelError
+    from powerbond.vehicles.run import vehicle_path
+    from powerbond.vehicles.slots import load_vehicle
+
+    text = vehicle_path("sedan").read_text().replace("  body:         {file: parts/body.yaml}\n", "")
+    broken = vehicle_path("sedan").parent / "_test_no_body.yaml"
+    broken.write_text(text)
+    try:
+        with pytest.raises(ModelError, match="the vehicle has no slot 'body'"):
+            load_vehicle(broken)
+    finally:
+        broken.unlink()
+    with pytest.raises(ModelError, match=r"submodel 'wheel_left': 'brake' is not a signal of body"):
+        load_vehicle(vehicle_path("sedan"), {"wheel_left": "body"})
+
+
+def test_swapping_the_tyres_is_one_keyword():
+    model, _, summary = simulate_vehicle("sedan", "hwfet", parts={"tyre_left": "tyre_burckhardt",
+                                                                  "tyre_right": "tyre_burckhardt"})
+    values = model.parameter_values()
+    assert values["tyre_left.c_1"] == 1.2801 and "tyre_left.B" not in values
+    assert summary.max_speed_error_mps < TRACE_TOLERANCE
 
 
 @pytest.fixture(scope="module")

@@ -366,14 +366,22 @@ def vehicle():
 @click.option("--plot", type=click.Path(dir_okay=False), help="Plot speeds, engine speed, gear, pedals to FILE.png.")
 @click.option("--summary", "summary_path", type=click.Path(dir_okay=False), help="Write the summary as JSON.")
 @click.option("--dt", type=float, help="Fixed step [s] (default: the vehicle file's).")
+@click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART",
+              help="Put a library part (or a file) in a slot, e.g. tyre_left=tyre_burckhardt. Repeatable.")
 @guarded
-def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt):
+def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_specs):
     """Run a vehicle over a drive cycle; print distance, fuel, L/100 km, mpg, speed error, shifts."""
     from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, simulate_vehicle
 
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
-    loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt)
+    parts = {}
+    for spec in part_specs:
+        slot, sep, part = spec.partition("=")
+        if not (sep and slot.strip() and part.strip()):
+            raise ModelError(f"--part {spec!r}: expected SLOT=PART (e.g. tyre_left=tyre_burckhardt)")
+        parts[slot.strip()] = part.strip()
+    loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts)
     if out:
         result.write(out, first=COLUMNS)
     if plot:

@@ -3,7 +3,7 @@
 The vehicle files (``sedan.yaml``) take the cycle as two inputs, ``v_ref`` [m/s] and its slope
 ``a_ref`` [m/s²] (central differences of the trace), and report the signals ``vehicle_speed``,
 ``engine_speed``, ``gear``, ``fuel_rate`` [kg/s], ``throttle``, ``brake`` and ``manifold_pressure``
-[Pa]. Fuel is gasoline: 0.745 kg/L, lower heating value 43.4 MJ/kg (``FuelProperties``);
+[Pa], and the integrals ``distance`` [m] and ``fuel_used`` [kg]. Fuel is gasoline: 0.745 kg/L, lower heating value 43.4 MJ/kg (``FuelProperties``);
 L/100 km = 100 · litres / km, mpg (US) = 235.215 / (L/100 km).
 """
 
@@ -19,6 +19,7 @@ from powerbond.errors import ModelError, Problem
 from powerbond.graph import Table
 
 from .cycles import Cycle, load_cycle
+from .slots import load_vehicle
 
 #: Built-in vehicles: name → model file in this package.
 VEHICLES = {"sedan": "sedan.yaml"}
@@ -82,11 +83,12 @@ def cycle_inputs(cycle: Cycle) -> dict[str, Table]:
 
 
 def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = FuelProperties()) -> Summary:
-    """Integrals by the trapezoid rule over the result's samples."""
+    """Distance and fuel from the model's integrals ``distance`` and ``fuel_used`` (states: exact,
+    whatever the output sampling); the speed error at the output samples."""
     t = np.asarray(result["t"])
     speed = np.asarray(result["vehicle_speed"])
-    distance = float(np.trapezoid(speed, t))
-    fuel_kg = float(np.trapezoid(np.asarray(result["fuel_rate"]), t))
+    distance = float(result["distance"][-1] - result["distance"][0])
+    fuel_kg = float(result["fuel_used"][-1] - result["fuel_used"][0])
     litres = fuel_kg / fuel.density
     per_100km = 100.0 * litres / (distance / 1000.0) if distance > 0 else float("inf")
     error = np.abs(speed - np.asarray(result["v_ref"]))
@@ -98,13 +100,13 @@ def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = Fuel
 
 
 def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: float | None = None,
-                     method: str | None = None, output_dt: float = 0.1, params: dict | None = None):
-    """Run ``vehicle`` (a built-in name or a model file) over ``cycle`` (a shipped name or a CSV);
-    returns ``(model, result, summary)``."""
-    from powerbond.simulation.model import load
-
+                     method: str | None = None, output_dt: float = 0.1, params: dict | None = None,
+                     parts: dict[str, str] | None = None):
+    """Run ``vehicle`` (a built-in name or a vehicle file), with ``parts`` swapped into its slots
+    (``{"tyre_left": "tyre_burckhardt"}``), over ``cycle`` (a shipped name or a CSV); returns
+    ``(model, result, summary)``."""
     trace = load_cycle(cycle)
-    model = load(vehicle_path(vehicle))
+    model = load_vehicle(vehicle_path(vehicle), parts)
     result = model.simulate(float(trace.duration), dt=dt, method=method, output_dt=output_dt, params=params,
                             inputs=cycle_inputs(trace))
     return model, result, summarize(result, vehicle=vehicle, cycle=trace)

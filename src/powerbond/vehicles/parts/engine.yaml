@@ -44,6 +44,7 @@ signals:
   manifold_pressure: manifold.e                     # [Pa]
   air_rate: cylinders.f                             # air into the cylinders [kg/s]
   fuel_rate: cylinders.f/AFR                        # [kg/s]
+  fuel_used: {der: fuel_rate}                       # ∫ fuel_rate dt [kg]
   eta_i: 0.558*(1 - 2.092*max(w, w_min)**-0.36)     # indicated efficiency
 elements:
   ambient:   {type: Se, effort: p_0}

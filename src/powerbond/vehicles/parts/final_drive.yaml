@@ -1,28 +1,50 @@
-# Final drive, open differential and half shafts (seed 000 §3.2.3): the final drive ratio, then
-# the two half shafts as one torsional spring-damper (straight-line driving: the open differential
-# splits the torque equally, so both driven wheels turn alike and are lumped).
-#   w_in = R_FD w_shaft;  T_shaft = k_s theta + c_s dtheta/dt  (both shafts together)
+# Final drive, open differential and half shafts (seed 000 §3.2.3). The differential's carrier
+# turns at the mean of the two wheels' speeds and splits its torque equally:
+#   w_c = (w_L + w_R) / 2,  T_L = T_R = T_c / 2   (a TF of ratio 2 into a 0-junction)
+# Each half shaft is a torsional spring-damper between the differential and its wheel.
+#   w_in = R_FD w_c;  T_shaft = k_s theta + c_s dtheta/dt
 name: final_drive
 parameters:
   R_FD: 3.945       # final drive ratio
-  k_s: 12000        # two half shafts' torsional stiffness [N m/rad]
-  c_s: 60           # their damping [N m s/rad]
+  k_s: 6000         # torsional stiffness of one half shaft [N m/rad]
+  c_s: 30           # its damping [N m s/rad]
 elements:
   pinion:  {type: '1'}
-  ring:    {type: TF, ratio: 1/R_FD}   # T_in = T_out / R_FD, w_out = w_in / R_FD
-  inboard: {type: '0'}                # the shafts' torque; differential-side speed
-  outboard: {type: '0'}               # the same torque; wheel-side speed
-  twist:   {type: '1'}                # twist rate: inboard minus outboard speed
-  shafts:  {type: C, stiffness: k_s}
-  shaft_damping: {type: R, resistance: c_s}
+  ring:    {type: TF, ratio: 1/R_FD}   # T_in = T_c / R_FD, w_c = w_in / R_FD
+  carrier: {type: '1'}
+  split:   {type: TF, ratio: 2}        # T_c = 2 T_side (e_in = 2 e_out), w_L + w_R = 2 w_c (f_out = 2 f_in)
+  gears:   {type: '0'}                 # the side gears' common torque T_c / 2
+  inboard_left:  {type: '1'}           # left side gear speed w_L'
+  inboard_right: {type: '1'}
+  hub_left:      {type: '0'}           # left shaft torque; wheel-side speed
+  hub_right:     {type: '0'}
+  twist_left:    {type: '1'}
+  twist_right:   {type: '1'}
+  shaft_left:    {type: C, stiffness: k_s}
+  shaft_right:   {type: C, stiffness: k_s}
+  damping_left:  {type: R, resistance: c_s}
+  damping_right: {type: R, resistance: c_s}
+  outboard_left:  {type: '0'}
+  outboard_right: {type: '0'}
 bonds:
   - [pinion, ring]
-  - [ring, inboard]
-  - [inboard, twist]
-  - [inboard, outboard]
-  - [twist, shafts]
-  - [twist, shaft_damping]
+  - [ring, carrier]
+  - [carrier, split]
+  - [split, gears]
+  - [gears, inboard_left]
+  - [gears, inboard_right]
+  - [inboard_left, hub_left]
+  - [inboard_right, hub_right]
+  - [hub_left, twist_left]
+  - [hub_right, twist_right]
+  - [twist_left, shaft_left]
+  - [twist_left, damping_left]
+  - [twist_right, shaft_right]
+  - [twist_right, damping_right]
+  - [hub_left, outboard_left]
+  - [hub_right, outboard_right]
 ports:
-  input:  {element: pinion, domain: rotational}
-  output: {element: outboard, domain: rotational}
+  input: {element: pinion, domain: rotational}
+  left:  {element: outboard_left, domain: rotational}
+  right: {element: outboard_right, domain: rotational}
 simulation: {t_end: 1}

@@ -1,0 +1,77 @@
+"""A vehicle as named slots filled from the part library: check that every slot is there, and swap
+the part in a slot (one line in a vehicle file, one keyword here).
+
+A vehicle file is a model file whose ``submodels`` are its slots (``sedan.yaml``). ``SLOTS`` names
+those every car has; a part is a file of ``parts/`` by its name (``tyre_burckhardt``) or a path.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+import yaml
+
+from powerbond.errors import ModelError, Problem
+
+#: Slot → what fills it (docs/vehicles.md).
+SLOTS = {
+    "engine": "the engine with its air induction (rotational port shaft)",
+    "converter": "the torque converter (transmission)",
+    "gearbox": "the gearbox (transmission)",
+    "final_drive": "final drive, differential and half shafts (driveline)",
+    "wheel_left": "a driven wheel with its brake", "wheel_right": "a driven wheel with its brake",
+    "tyre_left": "a driven tyre", "tyre_right": "a driven tyre",
+    "body": "the body and its road load",
+    "driver": "the driver: throttle and brake",
+}
+
+
+def parts_directory() -> Path:
+    return Path(str(resources.files("powerbond.vehicles").joinpath("parts")))
+
+
+def part_file(part: str | Path) -> Path:
+    """A library part by name (``tyre_magic``) or a model file by path."""
+    named = parts_directory() / f"{part}.yaml"
+    if named.is_file():
+        return named
+    path = Path(part)
+    if path.is_file():
+        return path.resolve()
+    known = ", ".join(sorted(p.stem for p in parts_directory().glob("*.yaml")))
+    raise ModelError(Problem(f"no part '{part}' in the library ({known}) and no such file", "part"))
+
+
+def slot_problems(tree: dict, source: str) -> list[Problem]:
+    """The slots ``tree`` (a vehicle file's YAML) lacks, each a problem naming it."""
+    instances = tree.get("submodels") or {}
+    return [Problem(f"the vehicle has no slot '{slot}' ({meaning})", f"{source}: submodels")
+            for slot, meaning in SLOTS.items() if slot not in instances]
+
+
+def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None) -> str:
+    """The vehicle file's text with ``parts`` (slot → part) swapped in; every slot checked."""
+    tree = yaml.safe_load(path.read_text(encoding="utf-8"))
+    if not isinstance(tree, dict):
+        raise ModelError(Problem("a vehicle file is a model file (a mapping of sections)", str(path)))
+    problems = slot_problems(tree, str(path))
+    for slot, part in (parts or {}).items():
+        if slot not in SLOTS:
+            problems.append(Problem(f"unknown slot '{slot}' (slots: {', '.join(SLOTS)})", "--part"))
+        elif slot in (tree.get("submodels") or {}):
+            tree["submodels"][slot]["file"] = str(part_file(part))
+    if problems:
+        raise ModelError(problems, source=str(path))
+    return yaml.safe_dump(tree, sort_keys=False) if parts else path.read_text(encoding="utf-8")
+
+
+def load_vehicle(path: Path, parts: dict[str, str | Path] | None = None):
+    """The vehicle at ``path`` as a :class:`~powerbond.Model`, with ``parts`` swapped in."""
+    from powerbond.modelfile import loads_graph
+    from powerbond.simulation.model import Model
+
+    swapped = ", ".join(f"{slot}={part}" for slot, part in (parts or {}).items())
+    graph, settings = loads_graph(vehicle_text(path, parts), base_dir=path.parent,
+                                  source=f"{path} with {swapped}" if swapped else str(path))
+    return Model(graph, settings=settings, source=str(path))
