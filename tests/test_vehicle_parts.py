@@ -42,6 +42,21 @@ def test_engine_friction_is_seed_eq_3_9_and_throttle_flow_chokes():
     assert np.allclose(np.asarray(result["throttle_body.f"])[choked], flow[choked], rtol=1e-5)
 
 
+@pytest.mark.parametrize("n", [1.0, 1.4, 1.25])
+def test_polytropic_manifold_keeps_p_over_rho_to_the_n_and_the_gas_law(n):
+    """n = 1 isothermal, 1.4 adiabatic, between: p / rho^n stays constant as the manifold empties
+    and fills, and p V = m R T with T = T_ref (p / p_ref)^((n-1)/n)."""
+    model = powerbond.load(PARTS / "engine.yaml")
+    v = model.parameter_values()
+    result = model.simulate(1.0, params={"n_poly": n}, method="rk4", dt=1e-3)
+    p, m = np.asarray(result["manifold_pressure"]), np.asarray(result["manifold.q"])
+    temperature = np.asarray(result["manifold_temperature"])
+    rho = m / v["V_m"]
+    assert np.ptp(p) > 0.3 * np.max(p)                        # the idle transient moves it
+    assert np.allclose(p / rho ** n, (p / rho ** n)[0], rtol=1e-9)
+    assert np.allclose(p * v["V_m"], m * v["R_air"] * temperature, rtol=1e-9)
+
+
 def test_torque_converter_multiplies_torque_at_stall():
     model = powerbond.load(PARTS / "torque_converter.yaml")
     result = model.simulate(0.01, params={}, method="rk4", dt=1e-4)

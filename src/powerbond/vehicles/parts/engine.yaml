@@ -4,8 +4,10 @@
 # (effort: pressure [Pa], flow: air mass flow [kg/s]), as in the seed; the crankshaft is rotational
 # (torque [N m], speed [rad/s]).
 #   throttle   m_th = C_d A(u) p_0 / sqrt(R T_0) Psi(p_m / p_0)          compressible orifice, choked below 0.528
-#   manifold   dp_m/dt = (R T_m / V_m) (m_th - m_cyl)                   isothermal: a C of stiffness R T_m / V_m
-#   cylinders  m_cyl = eta_v p_m V_d w / (4 pi R T_m)                   four strokes
+#   manifold   p_m = p_ref (m R T_ref / (p_ref V_m))^n,  T_m = T_ref (p_m / p_ref)^((n-1)/n)   polytropic
+#              (a C whose q is the air mass): n = 1 isothermal at T_ref, n = gamma adiabatic, between them
+#              the polytropic manifold with heat exchange with its walls (seed 003 eqs. 1-3)
+#   cylinders  m_cyl = eta_v p_m V_d w / (4 pi R T_m)                   speed-density, four strokes
 #   combustion T_i = eta_i Q_LHV m_f / w,  m_f = m_cyl / AFR,  eta_i = 0.558 (1 - 2.092 w^-0.36)
 #   friction   T_f = V_d / (4 pi) (0.456 w^2 + 143.24 w + 9.7e4)          seed eq. 3-9 (FMEP [Pa])
 # Signal input: throttle (0..1). Idle: a PI on engine speed opens the idle bypass air.
@@ -16,7 +18,9 @@ parameters:
   R_air: 287.05     # gas constant of dry air [J/(kg K)]
   gamma: 1.4        # adiabatic index of air
   T_0: 298.15       # ambient temperature [K]
-  T_m: 310          # manifold air temperature [K]
+  T_m: 310          # manifold air temperature at p_ref [K]
+  n_poly: 1.0       # polytropic index of the manifold: 1 isothermal, 1.4 adiabatic
+  p_ref: 101325     # reference state of the polytropic law [Pa]
   p_0: 101325       # ambient pressure [Pa]
   D_th: 0.060       # throttle bore [m]
   C_d: 0.8          # throttle discharge coefficient
@@ -42,6 +46,7 @@ signals:
   bypass: clamp(bypass_demand, 0, A_idle_max)                                                # [m^2]
   area: A_th*(1 - cos(pi/2*clamp(throttle, 0, 1))) + bypass                                  # [m^2]
   manifold_pressure: manifold.e                     # [Pa]
+  manifold_temperature: T_m*abs(manifold.e/p_ref)**((n_poly - 1)/n_poly)   # [K]
   air_rate: cylinders.f                             # air into the cylinders [kg/s]
   fuel_rate: cylinders.f/AFR                        # [kg/s]
   fuel_used: {der: fuel_rate}                       # ∫ fuel_rate dt [kg]
@@ -56,9 +61,12 @@ elements:
       if (p_0 - abs(e))/p_0 <= pr_crit
       else sqrt(2*gamma/(gamma - 1)*max(((p_0 - abs(e))/p_0)**(2/gamma) - ((p_0 - abs(e))/p_0)**((gamma + 1)/gamma), 0)))
   plenum:    {type: '0'}
-  manifold:  {type: C, stiffness: R_air*T_m/V_m, q0: p_start*V_m/(R_air*T_m)}   # q: air mass [kg]
+  manifold:                                          # q: air mass [kg]
+    type: C
+    effort: p_ref*sign(q)*abs(q*R_air*T_m/(p_ref*V_m))**n_poly   # odd in q: smooth through an empty manifold
+    q0: p_ref*V_m/(R_air*T_m)*(p_start/p_ref)**(1/n_poly)
   filling:   {type: '1'}
-  cylinders: {type: R, flow: "eta_v*e*V_d*max(w, 0)/(4*pi*R_air*T_m)"}
+  cylinders: {type: R, flow: "eta_v*e*V_d*max(w, 0)/(4*pi*R_air*manifold_temperature)"}
   exhaust:   {type: Se, effort: 0}
   crank:     {type: '1'}
   inertia:   {type: I, inertia: J_e, p0: J_e*w_start}
