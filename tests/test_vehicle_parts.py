@@ -33,13 +33,29 @@ def test_engine_friction_is_seed_eq_3_9_and_throttle_flow_chokes():
     result = model.simulate(0.3, method="rk4", dt=1e-3)
     w = np.asarray(result["w"])
     fmep = 0.456 * w ** 2 + 143.24 * w + 9.7e4          # [Pa], w > 10 rad/s here so tanh(w) = 1
-    assert np.allclose(result["friction.e"], v["V_d"] / (4 * math.pi) * fmep, rtol=1e-9)
+    assert np.allclose(result["core.friction.e"], v["core.V_d"] / (4 * math.pi) * fmep, rtol=1e-9)
     # at idle the manifold is far below 0.528 p_0: the throttle is choked, m = C_d A p_0 / sqrt(R T_0) 0.6847
     p_m = np.asarray(result["manifold_pressure"])
-    choked = p_m < 0.5 * v["p_0"]
-    flow = v["C_d"] * np.asarray(result["area"]) * v["p_0"] / math.sqrt(v["R_air"] * v["T_0"]) * 0.684731
+    choked = p_m < 0.5 * v["throttle_body.p_0"]
+    flow = (v["throttle_body.C_d"] * np.asarray(result["throttle_body.area"]) * v["throttle_body.p_0"]
+            / math.sqrt(v["throttle_body.R_air"] * v["throttle_body.T_0"]) * 0.684731)
     assert choked.any()
-    assert np.allclose(np.asarray(result["throttle_body.f"])[choked], flow[choked], rtol=1e-5)
+    assert np.allclose(np.asarray(result["throttle_body.plate.f"])[choked], flow[choked], rtol=1e-5)
+
+
+def test_throttle_plate_area_closes_to_zero_and_opens_to_the_bore_less_the_shaft():
+    """Heywood's area: 0 at psi_0; edge-on, the bore pi D^2/4 less the shaft's d D."""
+    model = powerbond.load(PARTS / "throttle_body.yaml")
+    v = model.parameter_values()
+    closed = model.simulate(0.01, method="rk4", dt=1e-3)
+    assert abs(float(closed["plate_area"][-1])) < 1e-12
+    graph = model.graph
+    from powerbond.expr import parse
+    from dataclasses import replace
+    graph.signals["throttle"] = replace(graph.signals["throttle"], expr=parse("1"))
+    opened = powerbond.Model(graph).simulate(0.01, method="rk4", dt=1e-3)
+    D, a = v["D"], v["a"]
+    assert float(opened["plate_area"][-1]) == pytest.approx(math.pi * D ** 2 / 4 - a * D * D, rel=2e-3)
 
 
 @pytest.mark.parametrize("n", [1.0, 1.4, 1.25])
@@ -48,13 +64,13 @@ def test_polytropic_manifold_keeps_p_over_rho_to_the_n_and_the_gas_law(n):
     and fills, and p V = m R T with T = T_ref (p / p_ref)^((n-1)/n)."""
     model = powerbond.load(PARTS / "engine.yaml")
     v = model.parameter_values()
-    result = model.simulate(1.0, params={"n_poly": n}, method="rk4", dt=1e-3)
-    p, m = np.asarray(result["manifold_pressure"]), np.asarray(result["manifold.q"])
-    temperature = np.asarray(result["manifold_temperature"])
-    rho = m / v["V_m"]
+    result = model.simulate(1.0, params={"manifold.n_poly": n}, method="rk4", dt=1e-3)
+    p, m = np.asarray(result["manifold_pressure"]), np.asarray(result["manifold.air.q"])
+    temperature = np.asarray(result["manifold.temperature"])
+    rho = m / v["manifold.V_m"]
     assert np.ptp(p) > 0.3 * np.max(p)                        # the idle transient moves it
     assert np.allclose(p / rho ** n, (p / rho ** n)[0], rtol=1e-9)
-    assert np.allclose(p * v["V_m"], m * v["R_air"] * temperature, rtol=1e-9)
+    assert np.allclose(p * v["manifold.V_m"], m * v["manifold.R_air"] * temperature, rtol=1e-9)
 
 
 def test_torque_converter_multiplies_torque_at_stall():
@@ -183,7 +199,7 @@ def test_the_sedan_follows_udds_within_the_epa_tolerance(udds):
     assert summary.distance_m == pytest.approx(11990, rel=0.005)        # the cycle's 7.45 mi
     assert summary.fuel_l == pytest.approx(summary.fuel_kg / 0.745)
     assert summary.mpg_us == pytest.approx(235.215 / summary.l_per_100km)
-    assert np.max(np.abs(result.power_balance())) < 1e-6 * np.max(np.abs(np.asarray(result["engine.combustion.power"])))
+    assert np.max(np.abs(result.power_balance())) < 1e-6 * np.max(np.abs(np.asarray(result["engine.core.combustion.power"])))
 
 
 def test_gearbox_shifts_on_its_schedule_with_hysteresis():
