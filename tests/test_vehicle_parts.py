@@ -168,7 +168,8 @@ def test_a_vehicle_without_a_slot_or_with_a_part_on_the_wrong_ports_is_refused(t
     from powerbond.vehicles.run import vehicle_path
     from powerbond.vehicles.slots import load_vehicle
 
-    text = vehicle_path("sedan").read_text().replace("  body:         {file: parts/body.yaml}\n", "")
+    text = "".join(line for line in vehicle_path("sedan").read_text().splitlines(keepends=True)
+                   if not line.startswith("  body:"))
     broken = vehicle_path("sedan").parent / "_test_no_body.yaml"
     broken.write_text(text)
     try:
@@ -248,3 +249,77 @@ def test_a_trace_the_car_cannot_follow_is_reported_with_where(tmp_path):
     assert outcome.exit_code == 1
     assert "does not follow us06" in outcome.output and "at t = " in outcome.output
     assert (tmp_path / "s.json").exists()   # what was computed is still written
+
+
+def test_a_climb_costs_its_potential_energy_in_fuel():
+    """On a 3 % grade over UDDS the engine lifts the car by 0.03 x 11.99 km = 360 m: m g h = 4.6 MJ
+    more work, which at an efficiency between 20 % and 40 % costs 0.26–0.53 kg more fuel."""
+    from powerbond.vehicles.run import constant_grade
+
+    _, _, flat = simulate_vehicle("sedan", "udds")
+    model, _, climb = simulate_vehicle("sedan", "udds", road=constant_grade(0.03))
+    work = model.parameter_values()["body.m"] * 9.81 * math.sin(math.atan(0.03)) * climb.distance_m
+    extra = (climb.fuel_kg - flat.fuel_kg) * 43.4e6
+    assert 0.20 <= work / extra <= 0.40
+    assert climb.max_speed_error_mps <= TRACE_TOLERANCE
+
+
+def test_a_road_profile_must_increase_in_distance(tmp_path):
+    from powerbond.errors import ModelError
+    from powerbond.vehicles.run import road_profile
+
+    bad = tmp_path / "road.csv"
+    bad.write_text("distance,elevation\n0,0\n100,1\n50,2\n")
+    with pytest.raises(ModelError, match=r"line 4: the axis \(column 'distance'\) must increase strictly"):
+        road_profile(bad)
+    good = tmp_path / "hill.csv"
+    good.write_text("distance,elevation\n0,0\n100,2\n200,2\n")
+    table = road_profile(good)
+    assert table.values == pytest.approx((0.02, 0.01, 0.0))   # central differences inside
+
+
+def test_the_lockup_clutch_holds_zero_slip_on_the_highway():
+    _, result, _ = simulate_vehicle("sedan", "hwfet")
+    stuck = np.asarray(result["converter.clutch.stuck"]) == 1
+    assert stuck.mean() > 0.5
+    slip = np.asarray(result["engine_speed"]) - np.asarray(result["converter.turbine_inertia.f"])
+    assert np.max(np.abs(slip[stuck])) < 1e-6     # rad/s, against engine speeds of 150–300
+
+
+def test_a_stopped_car_stays_stopped_on_a_hill():
+    """The trace's stops on a 5 % grade: the brakes stick and the car does not roll back."""
+    from powerbond.vehicles.run import constant_grade
+
+    _, result, _ = simulate_vehicle("sedan", "udds", road=constant_grade(0.05))
+    t, v_ref = np.asarray(result["t"]), np.asarray(result["v_ref"])
+    held = (t > 5) & (t < 19)                    # UDDS stands still for its first 20 s
+    assert np.all(v_ref[held] == 0)
+    assert np.all(np.asarray(result["wheel_left.brakes.stuck"])[held] == 1)
+    assert np.max(np.abs(np.asarray(result["vehicle_speed"])[held])) < 1e-6
+
+
+def test_pi_driver_holds_its_integral_while_the_throttle_is_saturated():
+    from powerbond.graph import BondGraph, instantiate
+    from powerbond.modelfile import load_graph
+
+    driver, _ = load_graph(PARTS / "driver_pi.yaml")
+    rig = BondGraph("rig")
+    instantiate(rig, "driver", driver, signals={"v_ref": 20.0, "a_ref": 0.0, "vehicle_speed": "0.5*t"})
+    result = powerbond.Model(rig).simulate(10.0, method="rk4", dt=1e-3)
+    throttle, integral = np.asarray(result["driver.throttle"]), np.asarray(result["driver.error_integral"])
+    assert np.all(throttle[np.asarray(result["t"]) < 5] == 1)
+    assert np.max(np.abs(integral)) < 1e-12          # it never wound up
+
+
+def test_a_shift_schedule_without_hysteresis_is_refused(tmp_path):
+    from powerbond.errors import ModelError
+    from powerbond.vehicles.run import vehicle_path
+    from powerbond.vehicles.slots import load_vehicle
+
+    source = vehicle_path("sedan")
+    gearbox = (source.parent / "parts" / "gearbox.yaml").read_text().replace(
+        "values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 24.0]]",
+        "values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 33.0]]")
+    (tmp_path / "gearbox.yaml").write_text(gearbox)
+    with pytest.raises(ModelError, match=r"no hysteresis: downshift to gear 3 at 33 m/s is not below its upshift at 32"):
+        load_vehicle(source, {"gearbox": str(tmp_path / "gearbox.yaml")})

@@ -30,6 +30,9 @@ def guarded(command):
     def wrapper(*args, **options):
         try:
             return command(*args, **options)
+        except BrokenPipeError:  # the reader went away (| head): nothing more to say
+            sys.stderr.close()
+            sys.exit(0)
         except ModelError as error:
             _fail(str(error), BAD_INPUT)
         except SimulationError as error:
@@ -368,10 +371,12 @@ def vehicle():
 @click.option("--dt", type=float, help="Fixed step [s] (default: the vehicle file's).")
 @click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART",
               help="Put a library part (or a file) in a slot, e.g. tyre_left=tyre_burckhardt. Repeatable.")
+@click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
+@click.option("--grade", type=float, help="A constant grade instead (rise/run, 0.05 = 5 %).")
 @guarded
-def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_specs):
+def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_specs, road, grade):
     """Run a vehicle over a drive cycle; print distance, fuel, L/100 km, mpg, speed error, shifts."""
-    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, simulate_vehicle
+    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, constant_grade, road_profile, simulate_vehicle
 
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
@@ -381,7 +386,10 @@ def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_spec
         if not (sep and slot.strip() and part.strip()):
             raise ModelError(f"--part {spec!r}: expected SLOT=PART (e.g. tyre_left=tyre_burckhardt)")
         parts[slot.strip()] = part.strip()
-    loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts)
+    if road and grade is not None:
+        raise ModelError("--road and --grade: give one of them")
+    profile = road_profile(road) if road else constant_grade(grade) if grade is not None else None
+    loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts, road=profile)
     if out:
         result.write(out, first=COLUMNS)
     if plot:

@@ -132,22 +132,27 @@ class Model:
                 raise ModelError(Problem(f"cannot evaluate {what}: {error}", where, line)) from None
         return np.array(x0, dtype=float)
 
-    def runtime_parameters(self, system, values: dict[str, float],
-                           inputs: dict[str, Table] | None = None) -> np.ndarray:
-        """The compiled system's parameter vector: parameters, discrete variables, tables' data."""
-        inputs = dict(inputs or {})
-        unknown = [name for name in inputs if name not in self.graph.inputs]
-        if unknown:
-            known = ", ".join(self.graph.inputs) or "none"
-            raise ModelError([Problem(f"the model has no such input (inputs: {known})", f"--input {name}")
-                              for name in unknown])
-        problems = [Problem(message, f"input '{name}' ({table.source or 'given'})", table.line)
-                    for name, table in inputs.items() for message in table.problems()]
+    def runtime_parameters(self, system, values: dict[str, float], inputs: dict[str, Table] | None = None,
+                           tables: dict[str, Table] | None = None) -> np.ndarray:
+        """The compiled system's parameter vector: parameters, discrete variables, tables' data
+        (``inputs`` and ``tables`` replace the data of the model's inputs and tables by name)."""
+        inputs, tables = dict(inputs or {}), dict(tables or {})
+        problems = []
+        for given, known, what in ((inputs, self.graph.inputs, "input"), (tables, self.graph.tables, "table")):
+            shown = ", ".join(known) or "none"
+            problems += [Problem(f"the model has no such {what} ({what}s: {shown})", f"--{what} {name}")
+                         for name in given if name not in known]
+            problems += [Problem(message, f"{what} '{name}' ({table.source or 'given'})", table.line)
+                         for name, table in given.items() for message in table.problems()]
+        problems += [Problem(f"has {len(table.axes)} axes; the model's table has {len(self.graph.tables[name].axes)}",
+                             f"table '{name}' ({table.source or 'given'})", table.line)
+                     for name, table in tables.items()
+                     if name in self.graph.tables and len(table.axes) != len(self.graph.tables[name].axes)]
         if problems:
             raise ModelError(problems)
         from powerbond.codegen.data import pack_parameters
 
-        return pack_parameters(system.parameter_names, self.runtime_values(values), self.graph.tables,
+        return pack_parameters(system.parameter_names, self.runtime_values(values), {**self.graph.tables, **tables},
                                {**self.graph.inputs, **inputs})
 
     def runtime_values(self, values: dict[str, float]) -> dict[str, float]:
@@ -169,11 +174,13 @@ class Model:
     def simulate(self, t_end: float | None = None, *, dt: float | None = None, method: str | None = None,
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto",
-                 inputs: dict[str, Table] | None = None, activity: str | None = None) -> Result:
+                 inputs: dict[str, Table] | None = None, tables: dict[str, Table] | None = None,
+                 activity: str | None = None) -> Result:
         """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up.
 
         ``inputs`` replaces the data of the model's inputs (``{name: Table}``, e.g. from
-        :func:`powerbond.modelfile.csv_input.read_column`) without recompiling. With ``activity``
+        :func:`powerbond.modelfile.csv_input.read_column`) and ``tables`` that of its tables (same
+        number of axes, any number of points), both without recompiling. With ``activity``
         ("elements", or "bonds" for the junction bonds too) the states also hold the activities
         ``activity:NAME`` (∫|P| dt, J); :meth:`activity` ranks them."""
         from .integrate import FIXED, METHODS, integrate
@@ -192,7 +199,7 @@ class Model:
         values = self.parameter_values(params)
         system = self.compiled(backend=backend, activity=activity)
         x0 = self.initial_state(system.state_names, values)
-        p = self.runtime_parameters(system, values, inputs)
+        p = self.runtime_parameters(system, values, inputs, tables)
         run = integrate(system, x0=x0, params=p, t_end=t_end, method=method, dt=dt, output_dt=output_dt,
                         rtol=rtol or settings.rtol or 1e-6, atol=atol or settings.atol or 1e-9)
         result = self._result(system, run)

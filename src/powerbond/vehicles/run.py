@@ -82,6 +82,24 @@ def cycle_inputs(cycle: Cycle) -> dict[str, Table]:
             "a_ref": Table.of("a_ref", tuple(time), tuple(slope), source=cycle.name)}
 
 
+def road_profile(path: str | Path) -> Table:
+    """The grade table ``road_grade`` (rise/run over distance [m]) of a CSV of ``distance`` [m] and
+    ``elevation`` [m]: the slope by central differences; distance must increase strictly."""
+    from powerbond.modelfile.csv_input import read_curve
+
+    elevation = read_curve(path, name="road_grade", column="elevation")
+    distance, heights = np.asarray(elevation.axes[0]), np.asarray(elevation.values)
+    if len(distance) < 2:
+        raise ModelError(Problem("needs at least two points", f"road profile {path}"))
+    grade = np.gradient(heights, distance)
+    return Table.of("road_grade", tuple(distance), tuple(grade), source=str(path))
+
+
+def constant_grade(grade: float) -> Table:
+    """A road of constant ``grade`` (rise/run)."""
+    return Table.of("road_grade", (0.0, 1.0e7), (float(grade), float(grade)), source=f"grade {grade:g}")
+
+
 def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = FuelProperties()) -> Summary:
     """Distance and fuel from the model's integrals ``distance`` and ``fuel_used`` (states: exact,
     whatever the output sampling); the speed error at the output samples."""
@@ -101,12 +119,13 @@ def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = Fuel
 
 def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: float | None = None,
                      method: str | None = None, output_dt: float = 0.1, params: dict | None = None,
-                     parts: dict[str, str] | None = None):
+                     parts: dict[str, str] | None = None, road: Table | None = None):
     """Run ``vehicle`` (a built-in name or a vehicle file), with ``parts`` swapped into its slots
     (``{"tyre_left": "tyre_burckhardt"}``), over ``cycle`` (a shipped name or a CSV); returns
-    ``(model, result, summary)``."""
+    ``(model, result, summary)``. ``road`` replaces the vehicle's ``road_grade`` table
+    (:func:`road_profile`, :func:`constant_grade`)."""
     trace = load_cycle(cycle)
     model = load_vehicle(vehicle_path(vehicle), parts)
     result = model.simulate(float(trace.duration), dt=dt, method=method, output_dt=output_dt, params=params,
-                            inputs=cycle_inputs(trace))
+                            inputs=cycle_inputs(trace), tables={"road_grade": road} if road is not None else None)
     return model, result, summarize(result, vehicle=vehicle, cycle=trace)

@@ -7,6 +7,8 @@ description: >
   schedule, final drive and half shafts, driven front wheels with brakes and slip tyres, body with
   road load; a PI driver with feed-forward follows the speed trace v_ref.
 parameters: {}
+tables:             # the road: grade (rise/run) over distance [m]; replaced by `--road FILE.csv`
+  road_grade: {x: [0, 1000000], values: [0, 0]}
 inputs:             # the drive cycle: replaced by `powerbond vehicle simulate --cycle`
   v_ref: {t: [0, 5, 15, 25, 30], values: [0, 0, 10, 10, 0]}            # speed trace [m/s]
   a_ref: {t: [0, 5, 5.01, 15, 15.01, 25, 25.01, 30], values: [0, 0, 1.0, 1.0, 0, 0, -2.0, -2.0]}   # its slope [m/s^2]
@@ -24,14 +26,14 @@ elements:
   front_axle: {type: '1'}     # the two tyres' forces add at the body's speed
 submodels:
   engine:       {file: parts/engine.yaml, signals: {throttle: driver.throttle}}
-  converter:    {file: parts/torque_converter.yaml}
+  converter:    {file: parts/torque_converter.yaml, signals: {lockup: gearbox.lockup}}
   gearbox:      {file: parts/gearbox.yaml, signals: {vehicle_speed: vehicle_speed, throttle: driver.throttle}}
   final_drive:  {file: parts/final_drive.yaml}
   wheel_left:   {file: parts/wheel.yaml, signals: {brake: driver.brake}}
   wheel_right:  {file: parts/wheel.yaml, signals: {brake: driver.brake}}
   tyre_left:    {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed}}
   tyre_right:   {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed}}
-  body:         {file: parts/body.yaml}
+  body:         {file: parts/body.yaml, signals: {grade: road_grade(body.distance)}}
   driver:
     file: parts/driver_pi.yaml
     parameters: {m_eq: body.m_eq, F_0: body.C_rr*body.m*body.g, F_2: 0.5*body.rho_a*body.C_d*body.A_f,

@@ -66,6 +66,29 @@ def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None) -> str:
     return yaml.safe_dump(tree, sort_keys=False) if parts else path.read_text(encoding="utf-8")
 
 
+def schedule_problems(graph) -> list[Problem]:
+    """A shift schedule (tables ``gearbox.up`` over gears 1…n-1 and ``gearbox.down`` over 2…n, by
+    throttle) must rise with the gear and keep hysteresis: down(g+1) < up(g) < up(g+1)."""
+    up, down = graph.tables.get("gearbox.up"), graph.tables.get("gearbox.down")
+    if up is None or down is None or len(up.axes) != 2 or len(down.axes) != 2:
+        return []
+    gears, throttles = up.axes
+    found = []
+    for column, throttle in enumerate(throttles):
+        speeds = [up.values[row * len(throttles) + column] for row in range(len(gears))]
+        for row in range(1, len(gears)):
+            if speeds[row] <= speeds[row - 1]:
+                found.append(Problem(f"upshift speeds must rise with the gear: {speeds[row - 1]:g} then "
+                                     f"{speeds[row]:g} m/s at throttle {throttle:g}", "table 'gearbox.up'", up.line))
+        for gear, speed in zip(gears, speeds):
+            lower = down(gear + 1, throttle)
+            if lower >= speed:
+                found.append(Problem(f"no hysteresis: downshift to gear {gear:g} at {lower:g} m/s is not below its "
+                                     f"upshift at {speed:g} m/s (throttle {throttle:g})", "table 'gearbox.down'",
+                                     down.line))
+    return found
+
+
 def load_vehicle(path: Path, parts: dict[str, str | Path] | None = None):
     """The vehicle at ``path`` as a :class:`~powerbond.Model`, with ``parts`` swapped in."""
     from powerbond.modelfile import loads_graph
@@ -74,4 +97,7 @@ def load_vehicle(path: Path, parts: dict[str, str | Path] | None = None):
     swapped = ", ".join(f"{slot}={part}" for slot, part in (parts or {}).items())
     graph, settings = loads_graph(vehicle_text(path, parts), base_dir=path.parent,
                                   source=f"{path} with {swapped}" if swapped else str(path))
+    problems = schedule_problems(graph)
+    if problems:
+        raise ModelError(problems, source=str(path))
     return Model(graph, settings=settings, source=str(path))

@@ -10,12 +10,14 @@ parameters:
   r3: 1.000
   r4: 0.717
   J_out: 0.02       # output shaft and parking gear [kg m^2]
+  v_lockup: 16      # lock-up above this speed in 3rd and 4th [m/s]
 tables:
   up:   {x: [1, 2, 3], y: [0, 0.5, 1.0], values: [[4.5, 7.0, 12.0], [9.0, 14.0, 22.0], [14.0, 21.0, 32.0]]}   # [m/s]
   down: {x: [2, 3, 4], y: [0, 0.5, 1.0], values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 24.0]]}   # [m/s]
 signals:
   vehicle_speed: 0
   throttle: 0
+  lockup: "1 if gear >= 3 and vehicle_speed > v_lockup and throttle < 0.6 else 0"   # the converter's lock-up command
 discrete:
   gear: 1
   ratio: r1
