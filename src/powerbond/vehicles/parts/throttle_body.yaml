@@ -6,7 +6,7 @@
 #   A(psi) = (pi D^2/4)(1 - cos psi / cos psi_0) + (D^2/2)[(a / cos psi) sqrt(cos^2 psi - a^2 cos^2 psi_0)
 #            + (cos psi / cos psi_0) asin(a cos psi_0 / cos psi) - a sqrt(1 - a^2) - asin a]
 #          (Heywood's plate area, a = d/D the shaft's share of the bore; psi from psi_0 closed to
-#          acos(a cos psi_0) open: the plate edge-on)
+#          acos(a cos psi_0) open: the plate edge-on), plus the leakage past the closed plate
 # A pseudo-bond graph: effort pressure [Pa], flow air mass flow [kg/s]. Signal inputs: throttle
 # (0..1), bypass (idle air area [m^2]).
 name: throttle_body
@@ -15,6 +15,7 @@ parameters:
   a: 0.13           # shaft diameter / bore
   psi_0: 0.122      # plate angle closed [rad] (7°)
   C_d: 0.8          # discharge coefficient
+  A_leak: 2.0e-6    # leakage past the closed plate [m^2] (a few hundredths of a mm of clearance round the bore)
   p_0: 101325       # ambient pressure [Pa]
   T_0: 298.15       # ambient temperature [K]
   R_air: 287.05     # [J/(kg K)]
@@ -29,7 +30,7 @@ signals:
   plate_area: >-
     pi*D**2/4*(1 - cos(psi)/cos(psi_0)) + D**2/2*(a/cos(psi)*sqrt(max(cos(psi)**2 - a**2*cos(psi_0)**2, 0))
     + cos(psi)/cos(psi_0)*asin(min(a*cos(psi_0)/cos(psi), 1)) - a*sqrt(1 - a**2) - asin(a))
-  area: plate_area + bypass                 # [m^2]
+  area: plate_area + bypass + A_leak        # [m^2]
 elements:
   ambient: {type: Se, effort: p_0}
   bore:    {type: '1'}
