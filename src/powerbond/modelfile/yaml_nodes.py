@@ -110,16 +110,38 @@ def describe(node: Node | None) -> str:
 MAX_DEPTH = 100
 
 
+#: libyaml's composer where PyYAML has it (several times faster, the same nodes and marks).
+FAST_LOADER = getattr(yaml, "CSafeLoader", None)
+
+
 def compose(text: str) -> tuple[Node | None, list[Problem]]:
-    """The tree of ``text`` (``None`` if it holds no document) and the problems met reading it."""
+    """The tree of ``text`` (``None`` if it holds no document) and the problems met reading it.
+    Text libyaml refuses is composed again by the pure-Python loader, whose messages the problems
+    quote."""
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
-    except yaml.MarkedYAMLError as error:
-        return None, [_syntax_problem(error)]
-    except yaml.YAMLError as error:  # e.g. a ReaderError for a character YAML does not allow
-        return None, [Problem(f"YAML error: {' '.join(str(error).split())}")]
+        root = yaml.compose(text, Loader=FAST_LOADER or yaml.SafeLoader)
+    except yaml.YAMLError:
+        root = _compose_slowly(text)
+        if isinstance(root, list):
+            return None, root
     except RecursionError:
         return None, [Problem(f"the YAML is nested too deeply (more than {MAX_DEPTH} levels)")]
+    return _converted(root)
+
+
+def _compose_slowly(text: str):
+    """The pure-Python composer's tree, or the list of its problems."""
+    try:
+        return yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as error:
+        return [_syntax_problem(error)]
+    except yaml.YAMLError as error:  # e.g. a ReaderError for a character YAML does not allow
+        return [Problem(f"YAML error: {' '.join(str(error).split())}")]
+    except RecursionError:
+        return [Problem(f"the YAML is nested too deeply (more than {MAX_DEPTH} levels)")]
+
+
+def _converted(root) -> tuple[Node | None, list[Problem]]:
     if root is None:
         return None, []
     converter = _Converter()
