@@ -323,3 +323,17 @@ def test_a_shift_schedule_without_hysteresis_is_refused(tmp_path):
     (tmp_path / "gearbox.yaml").write_text(gearbox)
     with pytest.raises(ModelError, match=r"no hysteresis: downshift to gear 3 at 33 m/s is not below its upshift at 32"):
         load_vehicle(source, {"gearbox": str(tmp_path / "gearbox.yaml")})
+
+
+def test_progress_is_reported_while_the_run_goes_on_and_changes_nothing():
+    from powerbond.vehicles.run import vehicle_path
+    from powerbond.vehicles.slots import load_vehicle
+    from powerbond.vehicles.cycles import load_cycle
+    from powerbond.vehicles.run import cycle_inputs
+
+    model, trace = load_vehicle(vehicle_path("sedan")), load_cycle("hwfet")
+    shares = []
+    watched = model.simulate(trace.duration, inputs=cycle_inputs(trace), dt=0.002, progress=shares.append)
+    plain = model.simulate(trace.duration, inputs=cycle_inputs(trace), dt=0.002)
+    assert shares[-1] == 1.0 and shares == sorted(shares) and len(shares) >= 2
+    assert np.array_equal(watched.states, plain.states)

@@ -188,12 +188,15 @@ def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs,
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
     settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
+    bar = _Progress(loaded.name)
     try:
-        result = loaded.simulate(settings.pop("t_end"), **settings)
+        result = loaded.simulate(settings.pop("t_end"), progress=bar, **settings)
     except SimulationError as error:
+        bar.close()
         if error.partial is not None:
             _write(error.partial, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
         raise
+    bar.close()
     _write(result, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
     click.echo(f"{loaded.name}: simulated {result.t[-1]:g} s with {result.method}, {len(result.t)} samples"
                + (f" → {out}" if out else "") + (f", plot → {plot}" if plot else ""))
@@ -334,6 +337,29 @@ def bode(model, sets, input_name, output_name, low, high, points, out, plot):
         bode_plot(frequencies, magnitude, phase, plot, title=f"{loaded.name}: {output_name} / {input_name}")
 
 
+class _Progress:
+    """A progress bar on stderr that appears once a run has taken a second (``progress(share)``)."""
+
+    def __init__(self, label: str):
+        import time
+
+        self.label, self.clock, self.start, self.bar, self.shown = label, time.perf_counter, time.perf_counter(), None, 0
+
+    def __call__(self, share: float) -> None:
+        if self.bar is None and self.clock() - self.start < 1.0:
+            return
+        if self.bar is None:
+            self.bar = click.progressbar(length=1000, label=self.label, file=sys.stderr)
+            self.bar.__enter__()
+        done = int(1000 * min(max(share, 0.0), 1.0))
+        self.bar.update(done - self.shown)
+        self.shown = done
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.__exit__(None, None, None)
+
+
 def _write(result, *, out, bonds, plot, signals, title):
     if out:
         result.write(out, bonds=bonds)
@@ -389,7 +415,11 @@ def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_spec
     if road and grade is not None:
         raise ModelError("--road and --grade: give one of them")
     profile = road_profile(road) if road else constant_grade(grade) if grade is not None else None
-    loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts, road=profile)
+    bar = _Progress(f"{vehicle_name} over {cycle}")
+    try:
+        loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts, road=profile, progress=bar)
+    finally:
+        bar.close()
     if out:
         result.write(out, first=COLUMNS)
     if plot:

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -147,11 +148,14 @@ class CompiledSystem:
         """Event ``k``'s assignments, in place on ``x`` and the discrete entries of ``p`` (float64 arrays)."""
         self._check(self._impl.event_apply(int(k), float(t), x, p, self._work), t)
 
-    def integrate_fixed(self, method: str, stops, is_output, x0, p, dt: float) -> FixedStepRun:
+    def integrate_fixed(self, method: str, stops, is_output, x0, p, dt: float, *,
+                        progress: Callable[[float], None] | None = None) -> FixedStepRun:
         """Fixed-step run over the sorted ``stops`` (``ceil(len/dt)`` equal steps between two stops).
 
         ``method``: ``"rk4"`` (classic Runge–Kutta) or ``"euler-si"`` (x+ = x + h (I - hJ)^-1 f(x)).
         Rows are written at stops flagged in ``is_output``. Never raises for a run-time failure.
+        With ``progress``, the run goes on in a thread and ``progress(share of rows written)`` is
+        called about ten times a second from this one (rows not yet written hold NaN).
         """
         code = FIXED_METHODS.get(method.lower())
         if code is None:
@@ -167,12 +171,15 @@ class CompiledSystem:
         n_rows = int(np.count_nonzero(flags))
         x = self._vec(x0, self.n_states, "x0").copy()
         p = self._params(p).copy()
-        out_x = np.empty((n_rows, self.n_states))
+        out_x = np.full((n_rows, self.n_states), np.nan)
         out_y = np.empty((n_rows, self.n_outputs))
         capacity = LOG_CAPACITY if self.event_names else 1
         log_t, log_k = np.empty(capacity), np.empty(capacity, dtype=np.int32)
-        status, n_written, fail_t, n_log = self._impl.integrate(code, stops, flags, float(dt), x, p, self._work,
-                                                                out_x, out_y, log_t, log_k)
+        arguments = (code, stops, flags, float(dt), x, p, self._work, out_x, out_y, log_t, log_k)
+        if progress is None or n_rows == 0 or self.n_states == 0:
+            status, n_written, fail_t, n_log = self._impl.integrate(*arguments)
+        else:
+            status, n_written, fail_t, n_log = _watched(lambda: self._impl.integrate(*arguments), out_x, progress)
         ok = status == 0
         kept = min(n_log, capacity)
         return FixedStepRun(out_x=out_x, out_y=out_y, n_written=int(n_written), status=int(status),
@@ -180,6 +187,31 @@ class CompiledSystem:
                             fail_time=None if ok else float(fail_t), fail_state=None if ok else x,
                             event_times=log_t[:kept].copy(), event_indices=log_k[:kept].astype(int),
                             n_events=int(n_log), final_parameters=p)
+
+
+def _watched(run, out_x: np.ndarray, progress: Callable[[float], None]):
+    """``run()`` in a thread (the C call releases the GIL); ``progress`` with the share of rows of
+    ``out_x`` written (the first state no longer NaN) until it returns; its value."""
+    import threading
+
+    outcome: dict = {}
+
+    def target():
+        try:
+            outcome["value"] = run()
+        except BaseException as error:  # handed to the caller's thread
+            outcome["error"] = error
+
+    worker = threading.Thread(target=target, daemon=True)
+    worker.start()
+    column = out_x[:, 0]
+    while worker.is_alive():
+        worker.join(0.1)
+        progress(float(np.searchsorted(np.isnan(column), True)) / len(column))
+    if "error" in outcome:
+        raise outcome["error"]
+    progress(1.0)
+    return outcome["value"]
 
 
 class _CLibrary:

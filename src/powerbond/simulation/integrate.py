@@ -70,8 +70,10 @@ def output_times(t0: float, t_end: float, output_dt: float) -> np.ndarray:
 
 
 def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: float, method: str,
-              dt: float | None = None, output_dt: float, rtol: float = 1e-6, atol: float = 1e-9) -> RawRun:
-    """Integrate ``system`` from ``x0`` at ``t0`` to ``t_end`` [s]; see the module docstring."""
+              dt: float | None = None, output_dt: float, rtol: float = 1e-6, atol: float = 1e-9,
+              progress=None) -> RawRun:
+    """Integrate ``system`` from ``x0`` at ``t0`` to ``t_end`` [s]; see the module docstring.
+    ``progress(share done)`` is called now and then during a fixed-step run (``integrate_fixed``)."""
     key = str(method).lower()
     if key not in FIXED and key not in SCIPY:
         raise ValueError(f"unknown integration method {method!r}; choose one of {', '.join(METHODS)}")
@@ -94,15 +96,15 @@ def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: flo
     if key in FIXED:
         if dt is None or not (dt > 0 and math.isfinite(dt)):
             raise ValueError(f"method {key!r} needs a positive fixed step dt, got {dt!r}")
-        return _fixed(system, key, times, bps, x0, p, float(dt))
+        return _fixed(system, key, times, bps, x0, p, float(dt), progress)
     max_step = float(dt) if dt is not None and dt > 0 and math.isfinite(dt) else math.inf
     return _scipy(system, SCIPY[key], times, bps, x0, p, rtol=rtol, atol=atol, max_step=max_step)
 
 
-def _fixed(system, method, times, bps, x0, p, dt) -> RawRun:
+def _fixed(system, method, times, bps, x0, p, dt, progress=None) -> RawRun:
     stops = np.union1d(times, bps)
     is_output = np.isin(stops, times)
-    run = system.integrate_fixed(method, stops, is_output, x0, p, dt)
+    run = system.integrate_fixed(method, stops, is_output, x0, p, dt, progress=progress)
     k = run.n_written
     log = tuple((float(t), system.event_names[i]) for t, i in zip(run.event_times, run.event_indices))
     return RawRun(t=times[:k], x=run.out_x[:k], y=run.out_y[:k], success=run.status == 0,

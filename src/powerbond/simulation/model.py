@@ -175,12 +175,13 @@ class Model:
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto",
                  inputs: dict[str, Table] | None = None, tables: dict[str, Table] | None = None,
-                 activity: str | None = None) -> Result:
+                 activity: str | None = None, progress=None) -> Result:
         """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up.
 
         ``inputs`` replaces the data of the model's inputs (``{name: Table}``, e.g. from
         :func:`powerbond.modelfile.csv_input.read_column`) and ``tables`` that of its tables (same
-        number of axes, any number of points), both without recompiling. With ``activity``
+        number of axes, any number of points), both without recompiling. ``progress(share)`` is
+        called about ten times a second during a fixed-step run. With ``activity``
         ("elements", or "bonds" for the junction bonds too) the states also hold the activities
         ``activity:NAME`` (∫|P| dt, J); :meth:`activity` ranks them."""
         from .integrate import FIXED, METHODS, integrate
@@ -201,7 +202,7 @@ class Model:
         x0 = self.initial_state(system.state_names, values)
         p = self.runtime_parameters(system, values, inputs, tables)
         run = integrate(system, x0=x0, params=p, t_end=t_end, method=method, dt=dt, output_dt=output_dt,
-                        rtol=rtol or settings.rtol or 1e-6, atol=atol or settings.atol or 1e-9)
+                        rtol=rtol or settings.rtol or 1e-6, atol=atol or settings.atol or 1e-9, progress=progress)
         result = self._result(system, run)
         if not run.success:
             states = dict(zip(system.state_names, map(float, run.fail_state))) if run.fail_state is not None else {}
