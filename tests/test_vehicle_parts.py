@@ -58,19 +58,60 @@ def test_throttle_plate_area_closes_to_zero_and_opens_to_the_bore_less_the_shaft
     assert float(opened["plate_area"][-1]) == pytest.approx(math.pi * D ** 2 / 4 - a * D * D, rel=2e-3)
 
 
-@pytest.mark.parametrize("n", [1.0, 1.4, 1.25])
-def test_polytropic_manifold_keeps_p_over_rho_to_the_n_and_the_gas_law(n):
-    """n = 1 isothermal, 1.4 adiabatic, between: p / rho^n stays constant as the manifold empties
-    and fills, and p V = m R T with T = T_ref (p / p_ref)^((n-1)/n)."""
-    model = powerbond.load(PARTS / "engine.yaml")
+def _manifold_rig(*, inflow: float, outflow: float, K_h: float, t_end: float):
+    """The polytropic manifold between a throttle flow and a port flow held constant."""
+    from powerbond.graph import BondGraph, Sf, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+
+    manifold, _ = load_graph(PARTS / "intake_manifold_polytropic.yaml")
+    rig = BondGraph("rig")
+    instantiate(rig, "m", manifold, parameters={"K_h": K_h}, signals={"inflow": inflow})
+    rig.add(Sf("throttle", inflow))
+    rig.add(Sf("port", outflow))
+    rig.connect("throttle", "m.inlet")
+    rig.connect("m.outlet", "port")
+    resolve_ports(rig)
+    return powerbond.Model(rig), powerbond.Model(rig).simulate(t_end, method="rk4", dt=1e-4, output_dt=1e-3)
+
+
+def test_adiabatic_manifold_emptying_follows_the_isentrope():
+    """K_h = 0, no inflow: the air left expands isentropically, p / rho^kappa stays constant."""
+    model, result = _manifold_rig(inflow=0.0, outflow=0.004, K_h=0.0, t_end=0.1)
     v = model.parameter_values()
-    result = model.simulate(1.0, params={"manifold.n_poly": n}, method="rk4", dt=1e-3)
-    p, m = np.asarray(result["manifold_pressure"]), np.asarray(result["manifold.air.q"])
-    temperature = np.asarray(result["manifold.temperature"])
-    rho = m / v["manifold.V_m"]
-    assert np.ptp(p) > 0.3 * np.max(p)                        # the idle transient moves it
-    assert np.allclose(p / rho ** n, (p / rho ** n)[0], rtol=1e-9)
-    assert np.allclose(p * v["manifold.V_m"], m * v["manifold.R_air"] * temperature, rtol=1e-9)
+    p, m = np.asarray(result["m.pressure"]), np.asarray(result["m.air.q"])
+    rho = m / v["m.V_m"]
+    assert p[-1] < 0.7 * p[0]
+    assert np.allclose(p / rho ** 1.4, (p / rho ** 1.4)[0], rtol=1e-6)
+
+
+def test_polytropic_manifold_settles_at_the_hand_steady_temperature():
+    """W_i = W_o = W: 0 = kappa W (T_a - T) + h A_w (T_w - T) / c_v, h A_w = K_h W^0.75."""
+    flow, K_h = 0.01, 200.0
+    model, result = _manifold_rig(inflow=flow, outflow=flow, K_h=K_h, t_end=3.0)
+    v = model.parameter_values()
+    conductance = K_h * flow ** 0.75 / v["m.c_v"]
+    expected = (1.4 * flow * v["m.T_a"] + conductance * v["m.T_w"]) / (1.4 * flow + conductance)
+    assert float(result["m.temperature"][-1]) == pytest.approx(expected, rel=1e-6)
+    p, m, T = (np.asarray(result[name]) for name in ("m.pressure", "m.air.q", "m.temperature"))
+    assert np.allclose(p * v["m.V_m"], m * v["m.R_air"] * T, rtol=1e-9)     # the gas law throughout
+
+
+def test_the_polytropic_manifold_fits_the_engine_slot():
+    from powerbond.vehicles.run import vehicle_path
+
+    text = (PARTS / "engine.yaml").read_text().replace(
+        "manifold:      {file: intake_manifold.yaml}",
+        "manifold:      {file: intake_manifold_polytropic.yaml, signals: {inflow: throttle_body.plate.f}}")
+    engine = PARTS / "_test_engine_polytropic.yaml"
+    engine.write_text(text)
+    try:
+        model, result, summary = simulate_vehicle("sedan", "hwfet", parts={"engine": str(engine)})
+    finally:
+        engine.unlink()
+    assert summary.max_speed_error_mps < TRACE_TOLERANCE
+    temperature = np.asarray(result["engine.manifold.temperature"])
+    assert 200 < temperature.min() < temperature.max() < 340      # cooled by expansion on the overrun, warmed by the walls
+    assert np.ptp(temperature) > 1.0
 
 
 def test_torque_converter_multiplies_torque_at_stall():
