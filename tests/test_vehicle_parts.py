@@ -379,3 +379,20 @@ def test_progress_is_reported_while_the_run_goes_on_and_changes_nothing():
     plain = model.simulate(trace.duration, inputs=cycle_inputs(trace), dt=0.002)
     assert shares[-1] == 1.0 and shares == sorted(shares) and len(shares) >= 2
     assert np.array_equal(watched.states, plain.states)
+
+
+@pytest.mark.parametrize("rpm, torque", [(4000, 171.0), (5400, 88.7e3 / (5400 * 2 * math.pi / 60))])
+def test_full_load_curve_meets_the_optra_rating(rpm, torque):
+    """On a dynamometer at full throttle: the 2004 Optra 2.0's published 126 lb-ft (171 N m) at
+    4000 rpm and 119 hp (88.7 kW) at 5400 rpm, within 5 %."""
+    from powerbond.graph import BondGraph, Sf, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+
+    engine, _ = load_graph(PARTS / "engine.yaml")
+    rig = BondGraph("dyno")
+    instantiate(rig, "eng", engine, signals={"throttle": 1.0})
+    rig.add(Sf("dyno", rpm * 2 * math.pi / 60))
+    rig.connect("dyno", "eng.shaft")
+    resolve_ports(rig)
+    result = powerbond.Model(rig).simulate(1.0, method="rk4", dt=1e-4, output_dt=1e-2)
+    assert -float(result["dyno.e"][-1]) == pytest.approx(torque, rel=0.05)

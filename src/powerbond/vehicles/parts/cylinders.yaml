@@ -8,7 +8,7 @@ name: cylinders
 parameters:
   V_d: 0.001998     # displacement [m^3]
   R_air: 287.05
-  eta_v: 0.85       # volumetric efficiency
+  eta_v: 0.95       # volumetric efficiency: puts the full-load curve on the Optra 2.0 rating (171 N m at 4000 rpm, 89 kW at 5400 rpm)
   AFR: 14.7         # stoichiometric air-fuel ratio
   Q_LHV: 43.4e6     # lower heating value [J/kg]
   J_e: 0.18         # crankshaft, flywheel, pistons [kg m^2]

@@ -1,6 +1,7 @@
 # Automatic gearbox (seed 000 §3.2.3): a ratio that changes at events, chosen by a shift schedule
 # of vehicle speed and throttle with hysteresis (upshift above up(gear, throttle), downshift below
-# down(gear, throttle) < up(gear - 1, throttle)). Ratios: a ZF 4HP16-like four-speed.
+# down(gear, throttle) < up(gear - 1, throttle)), at least t_hold after the previous shift.
+# Ratios: a ZF 4HP16-like four-speed.
 #   w_out = w_in / ratio,  T_out = ratio T_in (an MTF of ratio 1/ratio: e_in = e_out / ratio)
 # Signal inputs: vehicle_speed [m/s], throttle (0..1).
 name: gearbox
@@ -11,6 +12,7 @@ parameters:
   r4: 0.717
   J_out: 0.02       # output shaft and parking gear [kg m^2]
   v_lockup: 16      # lock-up above this speed in 3rd and 4th [m/s]
+  t_hold: 1.0       # a shift waits this long after the last one [s] (no busy shifting)
 tables:
   up:   {x: [1, 2, 3], y: [0, 0.5, 1.0], values: [[4.5, 7.0, 12.0], [9.0, 14.0, 22.0], [14.0, 21.0, 32.0]]}   # [m/s]
   down: {x: [2, 3, 4], y: [0, 0.5, 1.0], values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 24.0]]}   # [m/s]
@@ -21,15 +23,16 @@ signals:
 discrete:
   gear: 1
   ratio: r1
+  last_shift: -10   # time of the last shift [s]
 events:
-  upshift:
-    when: vehicle_speed > up(gear, throttle)
+  upshift:            # fires when the speed is above up(gear, throttle) and t_hold has passed
+    when: min(vehicle_speed - up(gear, throttle), t - last_shift - t_hold) > 0
     if: gear < 4
-    do: {gear: gear + 1, ratio: "r2 if gear == 1 else (r3 if gear == 2 else r4)"}
+    do: {gear: gear + 1, ratio: "r2 if gear == 1 else (r3 if gear == 2 else r4)", last_shift: t}
   downshift:
-    when: vehicle_speed < down(gear, throttle)
+    when: min(down(gear, throttle) - vehicle_speed, t - last_shift - t_hold) > 0
     if: gear > 1
-    do: {gear: gear - 1, ratio: "r1 if gear == 2 else (r2 if gear == 3 else r3)"}
+    do: {gear: gear - 1, ratio: "r1 if gear == 2 else (r2 if gear == 3 else r3)", last_shift: t}
 elements:
   input_shaft:  {type: '1'}
   gears:  {type: MTF, ratio: 1/ratio}
