@@ -396,3 +396,33 @@ def test_full_load_curve_meets_the_optra_rating(rpm, torque):
     resolve_ports(rig)
     result = powerbond.Model(rig).simulate(1.0, method="rk4", dt=1e-4, output_dt=1e-2)
     assert -float(result["dyno.e"][-1]) == pytest.approx(torque, rel=0.05)
+
+
+@pytest.mark.parametrize("rpm, rating", [(3600, 220.0), (6000, 119.3e3 / (6000 * 2 * math.pi / 60))])
+def test_suv_engine_meets_the_cr_v_2_4_rating(rpm, rating):
+    """The SUV's engine parameters (suv.yaml) on a dynamometer: the 2003 CR-V 2.4's published
+    162 lb-ft (220 N m) at 3600 rpm and 160 hp (119.3 kW) at 6000 rpm, within 5 %."""
+    from powerbond.graph import BondGraph, Sf, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+    from powerbond.vehicles.run import vehicle_path
+    from powerbond.vehicles.slots import load_vehicle
+
+    suv = load_vehicle(vehicle_path("suv")).parameter_values()
+    engine, _ = load_graph(PARTS / "engine.yaml")
+    rig = BondGraph("dyno")
+    instantiate(rig, "eng", engine, signals={"throttle": 1.0},
+                parameters={name: suv[f"engine.{name}"] for name in ("V_d", "eta_v", "J_e", "D_throttle")})
+    rig.add(Sf("dyno", rpm * 2 * math.pi / 60))
+    rig.connect("dyno", "eng.shaft")
+    resolve_ports(rig)
+    result = powerbond.Model(rig).simulate(1.0, method="rk4", dt=1e-4, output_dt=1e-2)
+    assert -float(result["dyno.e"][-1]) == pytest.approx(rating, rel=0.05)
+
+
+@pytest.mark.parametrize("cycle", ["udds", "hwfet"])
+def test_the_suv_follows_the_cycle_and_uses_more_fuel_than_the_sedan(cycle):
+    _, _, suv = simulate_vehicle("suv", cycle)
+    _, _, sedan = simulate_vehicle("sedan", cycle)
+    assert suv.max_speed_error_mps <= TRACE_TOLERANCE
+    assert suv.distance_m == pytest.approx(sedan.distance_m, rel=1e-3)
+    assert 1.1 * sedan.fuel_kg < suv.fuel_kg < 1.6 * sedan.fuel_kg    # heavier, bigger, less aerodynamic

@@ -22,7 +22,7 @@ from .cycles import Cycle, load_cycle
 from .slots import load_vehicle
 
 #: Built-in vehicles: name → model file in this package.
-VEHICLES = {"sedan": "sedan.yaml"}
+VEHICLES = {"sedan": "sedan.yaml", "suv": "suv.yaml"}
 #: The columns ``--out`` writes first (SI units), then every other signal.
 COLUMNS = ("t", "v_ref", "vehicle_speed", "engine_speed", "gear", "fuel_rate", "throttle", "brake",
            "manifold_pressure")

@@ -5,6 +5,10 @@
 # Outputs (signals): w [rad/s], manifold_pressure [Pa], air_rate, fuel_rate [kg/s], fuel_used [kg].
 name: engine
 parameters:
+  V_d: 0.001998     # displacement [m^3] (the cylinders')
+  eta_v: 0.95       # volumetric efficiency (the cylinders')
+  J_e: 0.18         # crankshaft, flywheel, pistons [kg m^2]
+  D_throttle: 0.060 # throttle bore [m]
   A_idle_max: 4.0e-5  # idle bypass area fully open [m^2]
   w_idle: 83.8      # idle speed target [rad/s] (800 rpm)
   k_idle: 2.0e-6    # [m^2 s/rad]
@@ -20,9 +24,10 @@ signals:
   idle_error:
     der: "0 if (bypass_demand >= A_idle_max and w < w_idle) or (bypass_demand <= 0 and w > w_idle) else w_idle - w"
 submodels:
-  throttle_body: {file: throttle_body.yaml, signals: {throttle: throttle, bypass: "clamp(bypass_demand, 0, A_idle_max)"}}
+  throttle_body: {file: throttle_body.yaml, parameters: {D: D_throttle}, signals: {throttle: throttle, bypass: "clamp(bypass_demand, 0, A_idle_max)"}}
   manifold:      {file: intake_manifold.yaml}
-  core:          {file: cylinders.yaml, signals: {manifold_temperature: manifold.temperature}}
+  core:          {file: cylinders.yaml, parameters: {V_d: V_d, eta_v: eta_v, J_e: J_e},
+                  signals: {manifold_temperature: manifold.temperature}}
 bonds:
   - [throttle_body.outlet, manifold.inlet]
   - [manifold.outlet, core.intake]

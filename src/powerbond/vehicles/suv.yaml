@@ -1,0 +1,60 @@
+# The built-in SUV: a 2003 Honda CR-V-like sport utility vehicle (≈1525 kg, 2.4 L, four-speed
+# automatic, driven as a front-wheel-drive car), the sedan's parts with its own parameters
+# (docs/vehicles.md). Swap a part by changing its `file:`.
+# Signals in SI: speeds [m/s, rad/s], torques [N m], forces [N], fuel [kg/s].
+name: suv
+description: >
+  Compact SUV, 2.4 L mean-value engine, torque converter, four-speed automatic with a shift
+  schedule, final drive and half shafts, driven front wheels with brakes and slip tyres, body with
+  road load; a PI driver with feed-forward follows the speed trace v_ref.
+parameters: {}
+tables:             # the road: grade (rise/run) over distance [m]; replaced by `--road FILE.csv`
+  road_grade: {x: [0, 1000000], values: [0, 0]}
+inputs:             # the drive cycle: replaced by `powerbond vehicle simulate --cycle`
+  v_ref: {t: [0, 5, 15, 25, 30], values: [0, 0, 10, 10, 0]}            # speed trace [m/s]
+  a_ref: {t: [0, 5, 5.01, 15, 15.01, 25, 25.01, 30], values: [0, 0, 1.0, 1.0, 0, 0, -2.0, -2.0]}   # its slope [m/s^2]
+signals:            # what the vehicle command reports
+  vehicle_speed: body.chassis.f
+  engine_speed: engine.w
+  gear: gearbox.gear
+  fuel_rate: engine.fuel_rate
+  fuel_used: engine.fuel_used
+  distance: body.distance
+  manifold_pressure: engine.manifold_pressure
+  throttle: driver.throttle
+  brake: driver.brake
+elements:
+  front_axle: {type: '1'}     # the two tyres' forces add at the body's speed
+submodels:
+  engine:
+    file: parts/engine.yaml
+    parameters: {V_d: 0.002354, eta_v: 1.0, J_e: 0.20, D_throttle: 0.064, w_idle: 78.5}
+    signals: {throttle: driver.throttle}
+  converter:    {file: parts/torque_converter.yaml, signals: {lockup: gearbox.lockup}}
+  gearbox:      {file: parts/gearbox.yaml, parameters: {r1: 2.722, r2: 1.516, r3: 0.975, r4: 0.674}, signals: {vehicle_speed: vehicle_speed, throttle: driver.throttle}}
+  final_drive:  {file: parts/final_drive.yaml, parameters: {R_FD: 4.36, k_s: 8000}}
+  wheel_left:   {file: parts/wheel.yaml, parameters: {r_w: 0.335, J_w: 1.2, T_b_max: 1700}, signals: {brake: driver.brake}}
+  wheel_right:  {file: parts/wheel.yaml, parameters: {r_w: 0.335, J_w: 1.2, T_b_max: 1700}, signals: {brake: driver.brake}}
+  tyre_left:    {file: parts/tyre_magic.yaml, parameters: {F_z: 4340}, signals: {vehicle_speed: vehicle_speed}}
+  tyre_right:   {file: parts/tyre_magic.yaml, parameters: {F_z: 4340}, signals: {vehicle_speed: vehicle_speed}}
+  body:
+    file: parts/body.yaml
+    parameters: {m: 1600, J_nd: 2.2, r_w: 0.335, C_d: 0.40, A_f: 2.6}
+    signals: {grade: road_grade(body.distance)}
+  driver:
+    file: parts/driver_pi.yaml
+    parameters: {T_est: 200, m_eq: body.m_eq, F_0: body.C_rr*body.m*body.g, F_2: 0.5*body.rho_a*body.C_d*body.A_f,
+                 R_FD: final_drive.R_FD, r_w: wheel_left.r_w, F_brake_max: 2*wheel_left.T_b_max/wheel_left.r_w}
+    signals: {v_ref: v_ref, a_ref: a_ref, vehicle_speed: vehicle_speed, ratio: gearbox.ratio}
+bonds:
+  - [engine.shaft, converter.input]
+  - [converter.output, gearbox.input]
+  - [gearbox.output, final_drive.input]
+  - [final_drive.left, wheel_left.axle]
+  - [final_drive.right, wheel_right.axle]
+  - [wheel_left.contact, tyre_left.rim]
+  - [wheel_right.contact, tyre_right.rim]
+  - [tyre_left.road, front_axle]
+  - [tyre_right.road, front_axle]
+  - [front_axle, body.drive]
+simulation: {t_end: 30, method: euler-si, dt: 0.02, output_dt: 0.1}
