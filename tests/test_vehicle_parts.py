@@ -426,3 +426,59 @@ def test_the_suv_follows_the_cycle_and_uses_more_fuel_than_the_sedan(cycle):
     assert suv.max_speed_error_mps <= TRACE_TOLERANCE
     assert suv.distance_m == pytest.approx(sedan.distance_m, rel=1e-3)
     assert 1.1 * sedan.fuel_kg < suv.fuel_kg < 1.6 * sedan.fuel_kg    # heavier, bigger, less aerodynamic
+
+
+def test_the_sedan_follows_udds_at_a_small_semi_implicit_step():
+    """At 5 ms a brake lock during the creep at t = 19 s once left the brake slipping against its
+    motion (the car ran away at full brake); the slip's sign now decides (conventions §6)."""
+    _, result, summary = simulate_vehicle("sedan", "udds", dt=0.005)
+    assert summary.max_speed_error_mps <= TRACE_TOLERANCE
+    for side in ("left", "right"):
+        power = np.asarray(result[f"wheel_{side}.brakes.power"])
+        assert power.min() >= -1e-6 * power.max()          # a brake never drives the car
+
+
+def test_energy_quadratures_match_the_stored_energy_of_the_half_car():
+    model = powerbond.load(Path(__file__).parent.parent / "examples" / "half_car.yaml")
+    result = model.simulate(3.0, activity="energy", method="rk4", dt=1e-3)
+    p = np.asarray(result["body.p"])
+    assert float(result["energy:body"][-1]) == pytest.approx((p[-1] ** 2 - p[0] ** 2) / (2 * 1080), rel=1e-6)
+    total = sum(float(result[name][-1]) for name in result.state_names if name.startswith("energy:"))
+    assert abs(total) < 1e-9 * float(np.abs(np.asarray(result["energy:damper_f"])).max())
+
+
+@pytest.mark.parametrize("vehicle", ["sedan", "suv"])
+@pytest.mark.parametrize("cycle", ["udds", "hwfet"])
+def test_the_energy_ledger_closes_to_a_thousandth_of_the_fuel(vehicle, cycle):
+    """Fuel energy = combustion heat + losses + ΔE stored (from the states, not the quadratures)."""
+    from powerbond.vehicles.ledger import ledger
+
+    model, result, _ = simulate_vehicle(vehicle, cycle, method="rk4", dt=0.005, energy=True)
+    book = ledger(model, result)
+    assert abs(book.closure) < 1e-3
+    assert 0.25 < book.indicated_work / book.fuel_energy < 0.45     # a gasoline engine's indicated efficiency
+    losses = {entry.element: entry.energy for entry in book.entries if entry.category == "loss"}
+    assert all(value >= -1e-6 * book.fuel_energy for value in losses.values())   # resistors only dissipate
+    assert abs(book.pseudo) < 1e-6 * book.fuel_energy                             # the air path balances apart
+
+
+def test_a_climb_shows_as_potential_energy_in_the_ledger():
+    from powerbond.vehicles.ledger import ledger
+    from powerbond.vehicles.run import constant_grade
+
+    model, result, summary = simulate_vehicle("sedan", "hwfet", method="rk4", dt=0.005, energy=True,
+                                              road=constant_grade(0.02))
+    book = ledger(model, result)
+    potential = next(e.energy for e in book.entries if e.category == "potential")
+    lifted = model.parameter_values()["body.m"] * 9.81 * math.sin(math.atan(0.02)) * summary.distance_m
+    assert potential == pytest.approx(lifted, rel=1e-6)
+    assert abs(book.closure) < 1e-3
+
+
+def test_vehicle_ledger_command_writes_table_and_picture(tmp_path):
+    out, picture = tmp_path / "ledger.csv", tmp_path / "ledger.png"
+    outcome = CliRunner().invoke(main, ["vehicle", "ledger", "--cycle", "hwfet", "--out", str(out), "--plot", str(picture)])
+    assert outcome.exit_code == 0, outcome.output
+    assert "closure" in outcome.output and "body.drag" in outcome.output
+    assert out.read_text().splitlines()[0] == "part,element,category,energy_j"
+    assert picture.stat().st_size > 10_000

@@ -436,5 +436,37 @@ def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_spec
               f"t = {summary.max_speed_error_at_s:g} s (the EPA allows {TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
 
 
+@vehicle.command("ledger")
+@click.option("--vehicle", "vehicle_name", default="sedan", show_default=True, help="A built-in vehicle or a file.")
+@click.option("--cycle", default="udds", show_default=True, help="A shipped cycle or a CSV (t, speed).")
+@click.option("--grade", type=float, help="A constant grade (rise/run).")
+@click.option("--out", type=click.Path(dir_okay=False), help="Write the ledger's entries as CSV.")
+@click.option("--plot", type=click.Path(dir_okay=False), help="Draw it as a Sankey picture (PNG).")
+@guarded
+def vehicle_ledger(vehicle_name, cycle, grade, out, plot):
+    """Where the fuel energy of a run went, per part and element; RK4 at 5 ms."""
+    from powerbond.vehicles.ledger import ledger, sankey
+    from powerbond.vehicles.run import constant_grade, simulate_vehicle
+
+    bar = _Progress(f"{vehicle_name} over {cycle}")
+    try:
+        loaded, result, summary = simulate_vehicle(vehicle_name, cycle, method="rk4", dt=0.005, energy=True,
+                                                   road=constant_grade(grade) if grade is not None else None,
+                                                   progress=bar)
+    finally:
+        bar.close()
+    book = ledger(loaded, result)
+    click.echo(f"{loaded.name} over {summary.cycle}: energy ledger")
+    click.echo(book.text())
+    if out:
+        with open(out, "w", encoding="utf-8") as handle:
+            handle.write("part,element,category,energy_j\n")
+            handle.write(f"engine,combustion heat,heat,{book.combustion_heat!r}\n")
+            for entry in book.entries:
+                handle.write(f"{entry.part},{entry.element},{entry.category},{entry.energy!r}\n")
+    if plot:
+        sankey(book, plot, title=f"{loaded.name} over {summary.cycle}: {book.fuel_energy / 1e6:.1f} MJ of fuel")
+
+
 if __name__ == "__main__":
     main()

@@ -16,13 +16,28 @@ from powerbond.graph import BondGraph
 from .derive import CausalForm
 
 ACTIVITY_PREFIX = "activity:"
-#: What ``activity=`` may ask for: the one-port elements, or the elements and every junction bond.
-LEVELS = ("elements", "bonds")
+ENERGY_PREFIX = "energy:"
+#: What ``activity=`` may ask for: the one-port elements, the elements and every junction bond, or
+#: ("energy") each one-port element's signed energy ∫ P_in dt, P_in the power into it (conventions §1).
+LEVELS = ("elements", "bonds", "energy")
 
 
 def activity_name(name: str) -> str:
     """The state name of the activity of element or bond ``name`` (``bond3``)."""
     return ACTIVITY_PREFIX + name
+
+
+def energy_quadratures(graph: BondGraph, form: CausalForm) -> list[tuple[sympy.Symbol, sympy.Expr]]:
+    """(``energy:NAME``, power into the element) for every one-port element: e·f when its bond
+    points into it, −e·f when it leaves it (docs/conventions.md §1) [W]."""
+    quadratures = []
+    for name, element in graph.elements.items():
+        if element.kind.is_one_port:
+            bond = graph.one_port_bond(name)
+            sign = 1 if bond.head == name else -1
+            quadratures.append((sympy.Symbol(ENERGY_PREFIX + name, real=True),
+                                sign * form.effort[bond.index] * form.flow[bond.index]))
+    return quadratures
 
 
 def activity_quadratures(graph: BondGraph, form: CausalForm, *, bonds: bool) -> list[tuple[sympy.Symbol, sympy.Expr]]:

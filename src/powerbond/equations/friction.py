@@ -76,8 +76,12 @@ def friction_events(form: CausalForm) -> list[EventCode]:
             pushed = sympy.Piecewise((1, f.hold > f.forward), (-1, f.hold < f.backward), (f.direction, True))
         holds = sympy.Piecewise((1, within), (0, True))
         slipping, stuck = f.stuck < HALF, f.stuck > HALF
+        # the slip has crossed zero: its sign now is the way it slips on (a hold beyond capacity the
+        # other way turns it back at the next crossing); exactly at rest, the way the hold pushes
+        moving = sympy.Piecewise((-1, f.flow < 0), (1, f.flow > 0), (pushed, True)) \
+            if f.forward is not None else sympy.Integer(-1)
         events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, 1, slipping,
-                                ((f.stuck, holds), (f.direction, pushed))))
+                                ((f.stuck, holds), (f.direction, moving))))
         if f.forward is not None:
             events.append(EventCode(f"{f.name}.unlock_forward", f.hold - f.forward, 1, stuck,
                                     ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(1)))))
@@ -85,9 +89,7 @@ def friction_events(form: CausalForm) -> list[EventCode]:
                                 ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(-1)))))
         at_rest = sympy.Eq(f.flow, 0)
         start_stuck = sympy.Piecewise((holds, at_rest), (0, True))
-        start_direction = sympy.Piecewise((-1, f.flow < 0), (1, f.flow > 0), (pushed, True)) \
-            if f.forward is not None else sympy.Integer(-1)
         events.append(EventCode(f"{f.name}.start", sympy.Integer(0), 0, None,
-                                ((f.stuck, start_stuck), (f.direction, start_direction)), initial=True))
+                                ((f.stuck, start_stuck), (f.direction, moving)), initial=True))
     return events
 

@@ -17,7 +17,7 @@ from powerbond.causality import Causality, IncompleteCausality, assign_causality
 from powerbond.errors import ModelError, Problem
 from powerbond.graph import BondGraph, Kind
 
-from .activity import LEVELS, activity_quadratures
+from .activity import LEVELS, activity_quadratures, energy_quadratures
 from .breakpoints import find_breakpoints
 from .dependent import UnsupportedDependent, dependent_nodes, resolve
 from .derive import CausalForm
@@ -105,7 +105,8 @@ def _package(graph, causality, form, steps, loops, *, activity: str | None) -> E
     if activity:
         if activity not in LEVELS:
             raise ValueError(f"activity must be one of {LEVELS}, not {activity!r}")
-        quadratures = activity_quadratures(graph, form, bonds=activity == "bonds")
+        quadratures = (energy_quadratures(graph, form) if activity == "energy"
+                       else activity_quadratures(graph, form, bonds=activity == "bonds"))
         for symbol, rate in quadratures:
             states.append(symbol)
             derivatives.append(rate)

@@ -20,8 +20,9 @@ import numpy as np
 
 from powerbond.graph import Kind
 
-#: The activity states' prefix, as equations/activity.py names them (not imported: it needs sympy).
+#: The activity and energy states' prefixes, as equations/activity.py names them (not imported: it needs sympy).
 PREFIX = "activity:"
+ENERGY_PREFIX = "energy:"
 RANKED = (Kind.I, Kind.C, Kind.R)
 
 

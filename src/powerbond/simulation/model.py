@@ -21,7 +21,7 @@ from powerbond.modelfile import SimulationSettings, load_graph
 
 from .result import Result
 
-from .activity import PREFIX as ACTIVITY_PREFIX
+from .activity import ENERGY_PREFIX, PREFIX as ACTIVITY_PREFIX
 
 @cache
 def code_fingerprint() -> str:
@@ -116,7 +116,7 @@ class Model:
     def initial_state(self, state_names, values: dict[str, float]) -> np.ndarray:
         x0 = []
         for name in state_names:
-            if name.startswith(ACTIVITY_PREFIX):
+            if name.startswith((ACTIVITY_PREFIX, ENERGY_PREFIX)):
                 x0.append(0.0)
                 continue
             if name in self.graph.signals:

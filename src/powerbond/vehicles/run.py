@@ -119,14 +119,16 @@ def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = Fuel
 
 def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: float | None = None,
                      method: str | None = None, output_dt: float = 0.1, params: dict | None = None,
-                     parts: dict[str, str] | None = None, road: Table | None = None, progress=None):
+                     parts: dict[str, str] | None = None, road: Table | None = None, progress=None,
+                     energy: bool = False):
     """Run ``vehicle`` (a built-in name or a vehicle file), with ``parts`` swapped into its slots
     (``{"tyre_left": "tyre_burckhardt"}``), over ``cycle`` (a shipped name or a CSV); returns
     ``(model, result, summary)``. ``road`` replaces the vehicle's ``road_grade`` table
-    (:func:`road_profile`, :func:`constant_grade`); ``progress(share)`` as in ``Model.simulate``."""
+    (:func:`road_profile`, :func:`constant_grade`); ``progress(share)`` as in ``Model.simulate``;
+    ``energy`` integrates every element's ∫ P dt too (for :func:`powerbond.vehicles.ledger.ledger`)."""
     trace = load_cycle(cycle)
     model = load_vehicle(vehicle_path(vehicle), parts)
     result = model.simulate(float(trace.duration), dt=dt, method=method, output_dt=output_dt, params=params,
                             inputs=cycle_inputs(trace), tables={"road_grade": road} if road is not None else None,
-                            progress=progress)
+                            progress=progress, activity="energy" if energy else None)
     return model, result, summarize(result, vehicle=vehicle, cycle=trace)
