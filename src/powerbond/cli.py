@@ -1,51 +1,21 @@
-"""The command line: ``powerbond check | equations | linearize | simulate | draw MODEL``.
+"""The command line: ``powerbond check | equations | linearize | simulate | activity | reduce |
+partition | modes | bode | draw MODEL`` and ``powerbond vehicle …`` (``vehicle_cli.py``).
 
-Exit codes: 0 ok; 2 bad input (one paragraph naming the culprit, never a traceback); 1 a run-time
-failure (a blow-up: the message gives the time and the states, and what was computed is written).
+Exit codes (``cli_support.py``): 0 ok; 2 bad input (one paragraph naming the culprit, never a
+traceback); 1 a run-time failure (a blow-up: the message gives the time and the states, and what
+was computed is written).
 """
 
 from __future__ import annotations
 
 import json
 import os
-import sys
-from functools import wraps
 
 import click
 
-from powerbond.errors import ModelError, PowerbondError, SimulationError
-
-BAD_INPUT, RUNTIME_FAILURE = 2, 1
-
-
-def _fail(message: str, code: int):
-    click.echo(f"error: {message}", err=True)
-    sys.exit(code)
-
-
-def guarded(command):
-    """Turn powerbond's errors into messages and exit codes; internal errors into exit 1."""
-
-    @wraps(command)
-    def wrapper(*args, **options):
-        try:
-            return command(*args, **options)
-        except BrokenPipeError:  # the reader went away (| head): nothing more to say
-            sys.stderr.close()
-            sys.exit(0)
-        except ModelError as error:
-            _fail(str(error), BAD_INPUT)
-        except SimulationError as error:
-            _fail(str(error), RUNTIME_FAILURE)
-        except PowerbondError as error:
-            _fail(str(error), RUNTIME_FAILURE)
-        except Exception as error:  # an internal error: say so, keep the traceback for debugging
-            if os.environ.get("POWERBOND_DEBUG"):
-                raise
-            _fail(f"internal error ({type(error).__name__}: {error}); set POWERBOND_DEBUG=1 for the traceback",
-                  RUNTIME_FAILURE)
-
-    return wrapper
+from powerbond.cli_support import Progress, guarded
+from powerbond.errors import ModelError, SimulationError
+from powerbond.vehicle_cli import vehicle
 
 
 def _assignments(pairs: tuple[str, ...], option: str) -> dict[str, float]:
@@ -188,7 +158,7 @@ def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs,
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
     settings = _run_settings(t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
-    bar = _Progress(loaded.name)
+    bar = Progress(loaded.name)
     try:
         result = loaded.simulate(settings.pop("t_end"), progress=bar, **settings)
     except SimulationError as error:
@@ -337,29 +307,6 @@ def bode(model, sets, input_name, output_name, low, high, points, out, plot):
         bode_plot(frequencies, magnitude, phase, plot, title=f"{loaded.name}: {output_name} / {input_name}")
 
 
-class _Progress:
-    """A progress bar on stderr that appears once a run has taken a second (``progress(share)``)."""
-
-    def __init__(self, label: str):
-        import time
-
-        self.label, self.clock, self.start, self.bar, self.shown = label, time.perf_counter, time.perf_counter(), None, 0
-
-    def __call__(self, share: float) -> None:
-        if self.bar is None and self.clock() - self.start < 1.0:
-            return
-        if self.bar is None:
-            self.bar = click.progressbar(length=1000, label=self.label, file=sys.stderr)
-            self.bar.__enter__()
-        done = int(1000 * min(max(share, 0.0), 1.0))
-        self.bar.update(done - self.shown)
-        self.shown = done
-
-    def close(self) -> None:
-        if self.bar is not None:
-            self.bar.__exit__(None, None, None)
-
-
 def _write(result, *, out, bonds, plot, signals, title):
     if out:
         result.write(out, bonds=bonds)
@@ -382,90 +329,7 @@ def draw(model, out):
     click.echo(f"{loaded.name}: drawn → {path}")
 
 
-@main.group()
-def vehicle():
-    """Vehicles over drive cycles (docs/vehicles.md)."""
-
-
-@vehicle.command("simulate")
-@click.option("--vehicle", "vehicle_name", default="sedan", show_default=True,
-              help="A built-in vehicle or a vehicle model file.")
-@click.option("--cycle", default="udds", show_default=True, help="udds, hwfet, us06, wltc3b or a CSV (t, speed).")
-@click.option("--out", type=click.Path(dir_okay=False), help="Write the time series: FILE.csv or FILE.parquet.")
-@click.option("--plot", type=click.Path(dir_okay=False), help="Plot speeds, engine speed, gear, pedals to FILE.png.")
-@click.option("--summary", "summary_path", type=click.Path(dir_okay=False), help="Write the summary as JSON.")
-@click.option("--dt", type=float, help="Fixed step [s] (default: the vehicle file's).")
-@click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART",
-              help="Put a library part (or a file) in a slot, e.g. tyre_left=tyre_burckhardt. Repeatable.")
-@click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
-@click.option("--grade", type=float, help="A constant grade instead (rise/run, 0.05 = 5 %).")
-@guarded
-def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_specs, road, grade):
-    """Run a vehicle over a drive cycle; print distance, fuel, L/100 km, mpg, speed error, shifts."""
-    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, constant_grade, road_profile, simulate_vehicle
-
-    if out and not out.lower().endswith((".csv", ".parquet")):
-        raise ModelError(f"--out {out}: use a .csv or .parquet file")
-    parts = {}
-    for spec in part_specs:
-        slot, sep, part = spec.partition("=")
-        if not (sep and slot.strip() and part.strip()):
-            raise ModelError(f"--part {spec!r}: expected SLOT=PART (e.g. tyre_left=tyre_burckhardt)")
-        parts[slot.strip()] = part.strip()
-    if road and grade is not None:
-        raise ModelError("--road and --grade: give one of them")
-    profile = road_profile(road) if road else constant_grade(grade) if grade is not None else None
-    bar = _Progress(f"{vehicle_name} over {cycle}")
-    try:
-        loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts, road=profile, progress=bar)
-    finally:
-        bar.close()
-    if out:
-        result.write(out, first=COLUMNS)
-    if plot:
-        from powerbond.simulation.plot import plot_result
-
-        plot_result(result, plot, signals=["v_ref", "vehicle_speed", "engine_speed", "gear", "throttle", "brake"],
-                    title=f"{loaded.name} over {summary.cycle}")
-    if summary_path:
-        with open(summary_path, "w", encoding="utf-8") as handle:
-            json.dump(summary.as_dict(), handle, indent=1)
-    click.echo(summary.text())
-    if summary.max_speed_error_mps > TRACE_TOLERANCE:
-        _fail(f"{loaded.name} does not follow {summary.cycle}: {summary.max_speed_error_mps:.3f} m/s off at "
-              f"t = {summary.max_speed_error_at_s:g} s (the EPA allows {TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
-
-
-@vehicle.command("ledger")
-@click.option("--vehicle", "vehicle_name", default="sedan", show_default=True, help="A built-in vehicle or a file.")
-@click.option("--cycle", default="udds", show_default=True, help="A shipped cycle or a CSV (t, speed).")
-@click.option("--grade", type=float, help="A constant grade (rise/run).")
-@click.option("--out", type=click.Path(dir_okay=False), help="Write the ledger's entries as CSV.")
-@click.option("--plot", type=click.Path(dir_okay=False), help="Draw it as a Sankey picture (PNG).")
-@guarded
-def vehicle_ledger(vehicle_name, cycle, grade, out, plot):
-    """Where the fuel energy of a run went, per part and element; RK4 at 5 ms."""
-    from powerbond.vehicles.ledger import ledger, sankey
-    from powerbond.vehicles.run import constant_grade, simulate_vehicle
-
-    bar = _Progress(f"{vehicle_name} over {cycle}")
-    try:
-        loaded, result, summary = simulate_vehicle(vehicle_name, cycle, method="rk4", dt=0.005, energy=True,
-                                                   road=constant_grade(grade) if grade is not None else None,
-                                                   progress=bar)
-    finally:
-        bar.close()
-    book = ledger(loaded, result)
-    click.echo(f"{loaded.name} over {summary.cycle}: energy ledger")
-    click.echo(book.text())
-    if out:
-        with open(out, "w", encoding="utf-8") as handle:
-            handle.write("part,element,category,energy_j\n")
-            handle.write(f"engine,combustion heat,heat,{book.combustion_heat!r}\n")
-            for entry in book.entries:
-                handle.write(f"{entry.part},{entry.element},{entry.category},{entry.energy!r}\n")
-    if plot:
-        sankey(book, plot, title=f"{loaded.name} over {summary.cycle}: {book.fuel_energy / 1e6:.1f} MJ of fuel")
+main.add_command(vehicle)
 
 
 if __name__ == "__main__":
