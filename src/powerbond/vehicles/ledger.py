@@ -23,6 +23,8 @@ import numpy as np
 from powerbond.expr import evaluate
 from powerbond.graph import Kind
 
+from .run import FuelProperties
+
 ENERGY = "energy:"
 COMBUSTION = "engine.core.combustion"
 
@@ -92,7 +94,8 @@ def energy_network(graph, start: str) -> set[str]:
     return seen
 
 
-def ledger(model, result, *, heating_value: float = 43.4e6, combustion: str = COMBUSTION) -> Ledger:
+def ledger(model, result, *, heating_value: float = FuelProperties.heating_value,
+           combustion: str = COMBUSTION) -> Ledger:
     """The ledger of ``result``, a run of ``model`` with ``activity="energy"``."""
     graph, values = model.graph, model.parameter_values()
     network = energy_network(graph, combustion)

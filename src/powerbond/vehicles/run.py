@@ -3,8 +3,9 @@
 The vehicle files (``sedan.yaml``) take the cycle as two inputs, ``v_ref`` [m/s] and its slope
 ``a_ref`` [m/s²] (central differences of the trace), and report the signals ``vehicle_speed``,
 ``engine_speed``, ``gear``, ``fuel_rate`` [kg/s], ``throttle``, ``brake`` and ``manifold_pressure``
-[Pa], and the integrals ``distance`` [m] and ``fuel_used`` [kg]. Fuel is gasoline: 0.745 kg/L, lower heating value 43.4 MJ/kg (``FuelProperties``);
-L/100 km = 100 · litres / km, mpg (US) = 235.215 / (L/100 km).
+[Pa], and the integrals ``distance`` [m] and ``fuel_used`` [kg]. Fuel is gasoline: 0.745 kg/L,
+lower heating value 43.4 MJ/kg (``FuelProperties``); L/100 km = 100 · litres / km,
+mpg (US) = 235.215 / (L/100 km).
 """
 
 from __future__ import annotations
