@@ -12,10 +12,8 @@ from __future__ import annotations
 
 import argparse
 import datetime as _dt
-import math
 import platform
 import sys
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -24,17 +22,9 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(REPO / "src"))
 
 import models  # noqa: E402
+from timing import best  # noqa: E402
 
 import powerbond  # noqa: E402
-
-
-def best(function, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main(argv=None) -> int:

@@ -38,10 +38,12 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent
 sys.path.insert(0, str(REPO / "src"))
+sys.path.insert(0, str(HERE))
 
 import numpy as np  # noqa: E402
 
 import powerbond  # noqa: E402
+from timing import best  # noqa: E402
 from powerbond.errors import SimulationError  # noqa: E402
 from powerbond.vehicles.cycles import load_cycle  # noqa: E402
 from powerbond.vehicles.run import cycle_inputs, vehicle_path  # noqa: E402
@@ -121,15 +123,6 @@ except Exception:
     pass
 print(json.dumps(out))
 """
-
-
-def best(function, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def check(result) -> tuple[float, float]:

@@ -68,16 +68,17 @@ def test_pump_delivers_its_displacement_less_the_leakage():
 
 
 def test_injector_open_fraction_is_the_seeds_pulse_width():
-    """Seed eq. 2-14: θ_ON = 360 MAF / (n_s AFR ṁ_inj) crank degrees per injection, one injection
-    every 720°: at 800 rpm and MAF 3 g/s the injector is open θ_ON / 720 of the time."""
-    model = powerbond.load(PARTS / "injector.yaml")
+    """Seed eq. 2-14: theta_ON = 360 MAF / (n_s AFR m_inj) crank degrees per injection, one injection
+    every 720°: at idle (MAF 3 g/s) 16.4°, and each injector open theta_ON / 720 of the time."""
+    model = powerbond.load(EXAMPLES / "fuel_system.yaml")
+    result = model.simulate(1.0, output_dt=1e-5)
     theta_on = 360 * 3e-3 / (2 * 14.7 * RHO * 3.0e-6)
-    result = model.simulate(1.2, params={"theta_B": 180}, output_dt=1e-5,
-                            method="euler-si", dt=1e-5)
-    open_share = float(np.mean(np.asarray(result["open"])))
-    assert model.graph.signals["theta_on"].expr.names() == set()   # alone: a constant input of 16°
-    assert open_share == pytest.approx(16 / 720, rel=0.02)
-    assert theta_on == pytest.approx(16.4, abs=0.1)   # the assembled model's idle value (signal theta_on)
+    assert theta_on == pytest.approx(16.44, abs=0.01)
+    assert np.allclose(np.asarray(result["theta_on"]), theta_on, rtol=1e-9)   # the model's signal, at idle
+    t = np.asarray(result["t"])
+    late = t > 0.25                                            # whole cycles from here on
+    for k in range(1, 5):
+        assert float(np.mean(np.asarray(result[f"inj{k}.open"])[late])) == pytest.approx(theta_on / 720, rel=0.03)
 
 
 def test_regulator_holds_the_pressure_across_the_injectors():

@@ -96,18 +96,13 @@ def test_polytropic_manifold_settles_at_the_hand_steady_temperature():
     assert np.allclose(p * v["m.V_m"], m * v["m.R_air"] * T, rtol=1e-9)     # the gas law throughout
 
 
-def test_the_polytropic_manifold_fits_the_engine_slot():
-    from powerbond.vehicles.run import vehicle_path
-
+def test_the_polytropic_manifold_fits_the_engine_slot(tmp_path):
     text = (PARTS / "engine.yaml").read_text().replace(
         "manifold:      {file: intake_manifold.yaml}",
         "manifold:      {file: intake_manifold_polytropic.yaml, signals: {inflow: throttle_body.plate.f}}")
-    engine = PARTS / "_test_engine_polytropic.yaml"
-    engine.write_text(text)
-    try:
-        model, result, summary = simulate_vehicle("sedan", "hwfet", parts={"engine": str(engine)})
-    finally:
-        engine.unlink()
+    engine = tmp_path / "engine_polytropic.yaml"
+    engine.write_text(text.replace("{file: ", f"{{file: {PARTS}/"))
+    model, result, summary = simulate_vehicle("sedan", "hwfet", parts={"engine": str(engine)})
     assert summary.max_speed_error_mps < TRACE_TOLERANCE
     temperature = np.asarray(result["engine.manifold.temperature"])
     # filling a vessel from air at T_a can heat it to kappa T_a at most (walls at T_w: kappa T_w)
@@ -116,14 +111,23 @@ def test_the_polytropic_manifold_fits_the_engine_slot():
 
 
 def test_torque_converter_multiplies_torque_at_stall():
-    model = powerbond.load(PARTS / "torque_converter.yaml")
-    result = model.simulate(0.01, params={}, method="rk4", dt=1e-4)
-    # alone, both sides free: drive it from rest with the impeller spinning
-    graph = model.graph
-    assert graph.tables["torque_ratio"](0.0) == 2.0
-    sr = np.asarray(result["speed_ratio"])
-    assert np.allclose(result["stator.e"], np.interp(sr, [0, 0.5, 0.8, 0.85, 2.0], [2.0, 1.55, 1.1, 1.0, 1.0])
-                       * np.asarray(result["pump_torque"]))
+    """Impeller driven at 200 rad/s, turbine at rest (a heavy load): T_i = c(0) w^2 = 4e-3 x 200^2 =
+    160 N m on the engine and TR(0) T_i = 320 N m on the turbine; the 32 kW all become heat."""
+    from powerbond.graph import I, BondGraph, Sf, instantiate, resolve_ports
+    from powerbond.modelfile import load_graph
+
+    converter, _ = load_graph(PARTS / "torque_converter.yaml")
+    rig = BondGraph("stall")
+    instantiate(rig, "tc", converter)
+    rig.add(Sf("engine", 200.0))
+    rig.add(I("load", inertia=1.0e6))
+    rig.connect("engine", "tc.input")
+    rig.connect("tc.output", "load")
+    resolve_ports(rig)
+    result = powerbond.Model(rig).simulate(0.1, method="rk4", dt=1e-3)
+    assert float(result["tc.pump.e"][0]) == pytest.approx(160.0, rel=1e-9)
+    assert float(result["tc.stator.e"][0]) == pytest.approx(320.0, rel=1e-9)
+    assert float(result["engine.power"][0]) == pytest.approx(-160.0 * 200.0, rel=1e-9)
 
 
 def test_body_coasts_down_by_its_road_load():
@@ -212,13 +216,10 @@ def test_a_vehicle_without_a_slot_or_with_a_part_on_the_wrong_ports_is_refused(t
 
     text = "".join(line for line in vehicle_path("sedan").read_text().splitlines(keepends=True)
                    if not line.startswith("  body:"))
-    broken = vehicle_path("sedan").parent / "_test_no_body.yaml"
-    broken.write_text(text)
-    try:
-        with pytest.raises(ModelError, match="the vehicle has no slot 'body'"):
-            load_vehicle(broken)
-    finally:
-        broken.unlink()
+    broken = tmp_path / "no_body.yaml"
+    broken.write_text(text.replace("file: parts/", f"file: {PARTS}/"))
+    with pytest.raises(ModelError, match="the vehicle has no slot 'body'"):
+        load_vehicle(broken)
     with pytest.raises(ModelError, match=r"submodel 'wheel_left': 'brake' is not a signal of body"):
         load_vehicle(vehicle_path("sedan"), {"wheel_left": "body"})
 

@@ -1,9 +1,11 @@
-"""Activity quadratures (seed 000 §2.3, MORA): A = ∫ |P| dt of every one-port element and bond.
+"""Activity quadratures (seed 000 §2.3, MORA): A = ∫ |P| dt of every one-port element and bond,
+and energy quadratures E = ∫ P_in dt of every one-port element (the energy ledger).
 
 With ``derive_equations(graph, activity="elements")`` the program carries one extra state per
 one-port element, ``activity:NAME``, whose rate is the absolute power |e·f| [W] on its bond; with
 ``activity="bonds"`` also one per bond that joins no one-port element (``activity:bond3``; a
-one-port element's bond has the element's activity). They start at 0 and feed nothing back. Integrated inside the compiled loop with the model's own steps, the activities do not
+one-port element's bond has the element's activity); with ``activity="energy"`` one per one-port
+element, ``energy:NAME``, the signed power into it. They start at 0 and feed nothing back. Integrated inside the compiled loop with the model's own steps, the activities do not
 depend on the output sampling (docs/activity.md).
 """
 
