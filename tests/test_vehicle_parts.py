@@ -19,7 +19,10 @@ PARTS = Path(powerbond.__file__).parent / "vehicles" / "parts"
 @pytest.mark.parametrize("part", sorted(PARTS.glob("*.yaml")), ids=lambda p: p.stem)
 def test_each_part_runs_alone_and_keeps_its_power_balance(part):
     model = powerbond.load(part)
-    result = model.simulate(0.5, method="rk4", dt=1e-3)
+    if model.settings.method and model.settings.dt:   # a stiff part (the fuel system) says how to run it
+        result = model.simulate(0.5)
+    else:
+        result = model.simulate(0.5, method="rk4", dt=1e-3)
     if not model.graph.elements:   # a driver: signals only
         assert np.all(np.isfinite(np.asarray(result["throttle"])))
         return
@@ -199,8 +202,12 @@ def test_open_differential_splits_the_torque_equally():
     left = np.asarray(result["fd.shaft_left.e"]) + np.asarray(result["fd.damping_left.e"])
     right = np.asarray(result["fd.shaft_right.e"]) + np.asarray(result["fd.damping_right.e"])
     assert np.allclose(left, right, rtol=1e-9, atol=1e-9)
-    # the carrier's torque is R_FD times what reaches the pinion (the input less the pinion's inertia)
-    assert np.allclose(left + right, 3.945 * (100.0 - np.asarray(result["pinion.e"])), rtol=1e-6)
+    # the carrier's torque is R_FD times what reaches the pinion (the input less the pinion's inertia
+    # and its drag, T_0 tanh(w) + c w by hand)
+    w = np.asarray(result["pinion.f"])
+    drag = 1.0 * np.tanh(w / 1.0) + 0.003 * w
+    assert np.allclose(np.asarray(result["fd.drag.e"]), drag, rtol=1e-9, atol=1e-12)
+    assert np.allclose(left + right, 3.945 * (100.0 - np.asarray(result["pinion.e"]) - drag), rtol=1e-6)
 
 
 def test_road_load_body_coasts_down_by_a_plus_bv_plus_cv2():
@@ -361,10 +368,10 @@ def test_a_shift_schedule_without_hysteresis_is_refused(tmp_path):
 
     source = vehicle_path("sedan")
     gearbox = (source.parent / "parts" / "gearbox.yaml").read_text().replace(
-        "values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 24.0]]",
-        "values: [[3.0, 4.5, 7.0], [6.5, 9.0, 14.0], [11.0, 15.0, 33.0]]")
+        "values: [[3.0, 4.5, 7.0], [6.5, 9.0, 22.0], [11.0, 15.0, 34.0]]",
+        "values: [[3.0, 4.5, 7.0], [6.5, 9.0, 22.0], [11.0, 15.0, 43.0]]")
     (tmp_path / "gearbox.yaml").write_text(gearbox)
-    with pytest.raises(ModelError, match=r"no hysteresis: downshift to gear 3 at 33 m/s is not below its upshift at 32"):
+    with pytest.raises(ModelError, match=r"no hysteresis: downshift to gear 3 at 43 m/s is not below its upshift at 42"):
         load_vehicle(source, {"gearbox": str(tmp_path / "gearbox.yaml")})
 
 

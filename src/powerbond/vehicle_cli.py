@@ -1,4 +1,5 @@
-"""``powerbond vehicle simulate | ledger``: vehicles over drive cycles (docs/vehicles.md)."""
+"""``powerbond vehicle simulate | ledger``: vehicles over drive cycles or on pedal profiles
+(docs/vehicles.md, docs/scenarios.md)."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import json
 import click
 
 from powerbond.cli_support import RUNTIME_FAILURE, Progress, fail, guarded
-from powerbond.errors import ModelError
+from powerbond.errors import ModelError, SimulationError
 
 
 @click.group()
@@ -18,7 +19,9 @@ def vehicle():
 @vehicle.command("simulate")
 @click.option("--vehicle", "vehicle_name", default="sedan", show_default=True,
               help="A built-in vehicle or a vehicle model file.")
-@click.option("--cycle", default="udds", show_default=True, help="udds, hwfet, us06, wltc3b or a CSV (t, speed).")
+@click.option("--cycle", help="udds (default), hwfet, us06, wltc3b or a CSV (t, speed): the driver follows it.")
+@click.option("--pedals", help="Drive open loop instead: step, ramp, profile3, brake-stop, panic-stop or a CSV "
+                               "(t, throttle[, brake, clutch, gear]).")
 @click.option("--out", type=click.Path(dir_okay=False), help="Write the time series: FILE.csv or FILE.parquet.")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Plot speeds, engine speed, gear, pedals to FILE.png.")
 @click.option("--summary", "summary_path", type=click.Path(dir_okay=False), help="Write the summary as JSON.")
@@ -28,24 +31,26 @@ def vehicle():
 @click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
 @click.option("--grade", type=float, help="A constant grade instead (rise/run, 0.05 = 5 %).")
 @guarded
-def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_specs, road, grade):
-    """Run a vehicle over a drive cycle; print distance, fuel, L/100 km, mpg, speed error, shifts."""
-    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, constant_grade, road_profile, simulate_vehicle
+def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, part_specs, road, grade):
+    """Run a vehicle over a drive cycle (or on pedal profiles); print distance, fuel, L/100 km, mpg,
+    speed error or top speed, shifts."""
+    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, simulate_pedals, simulate_vehicle
 
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
-    parts = {}
-    for spec in part_specs:
-        slot, sep, part = spec.partition("=")
-        if not (sep and slot.strip() and part.strip()):
-            raise ModelError(f"--part {spec!r}: expected SLOT=PART (e.g. tyre_left=tyre_burckhardt)")
-        parts[slot.strip()] = part.strip()
-    if road and grade is not None:
-        raise ModelError("--road and --grade: give one of them")
-    profile = road_profile(road) if road else constant_grade(grade) if grade is not None else None
-    bar = Progress(f"{vehicle_name} over {cycle}")
+    if cycle and pedals:
+        raise ModelError("--cycle and --pedals: give one of them (a driver follows a cycle; pedals drive open loop)")
+    scenario = pedals or cycle or "udds"
+    run = simulate_pedals if pedals else simulate_vehicle
+    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario}")
     try:
-        loaded, result, summary = simulate_vehicle(vehicle_name, cycle, dt=dt, parts=parts, road=profile, progress=bar)
+        loaded, result, summary = run(vehicle_name, scenario, dt=dt, parts=_parts(part_specs),
+                                      road=_road(road, grade), progress=bar)
+    except SimulationError as error:
+        if out and error.partial is not None:
+            error.partial.write(out, first=COLUMNS)
+            raise SimulationError(f"{error} (what was computed is in {out})") from None
+        raise
     finally:
         bar.close()
     if out:
@@ -53,34 +58,61 @@ def vehicle_simulate(vehicle_name, cycle, out, plot, summary_path, dt, part_spec
     if plot:
         from powerbond.simulation.plot import plot_result
 
-        plot_result(result, plot, signals=["v_ref", "vehicle_speed", "engine_speed", "gear", "throttle", "brake"],
-                    title=f"{loaded.name} over {summary.cycle}")
+        shown = ["vehicle_speed", "engine_speed", "gear", "throttle", "brake"]
+        plot_result(result, plot, signals=shown if pedals else ["v_ref"] + shown,
+                    title=f"{loaded.name} {'on' if pedals else 'over'} {summary.cycle}")
     if summary_path:
         with open(summary_path, "w", encoding="utf-8") as handle:
             json.dump(summary.as_dict(), handle, indent=1)
     click.echo(summary.text())
-    if summary.max_speed_error_mps > TRACE_TOLERANCE:
+    if not summary.followed:
         fail(f"{loaded.name} does not follow {summary.cycle}: {summary.max_speed_error_mps:.3f} m/s off at "
-              f"t = {summary.max_speed_error_at_s:g} s (the EPA allows {TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
+             f"t = {summary.max_speed_error_at_s:g} s (the EPA allows {TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
+
+
+def _parts(specs) -> dict[str, str]:
+    parts = {}
+    for spec in specs:
+        slot, sep, part = spec.partition("=")
+        if not (sep and slot.strip() and part.strip()):
+            raise ModelError(f"--part {spec!r}: expected SLOT=PART (e.g. tyre_left=tyre_burckhardt)")
+        parts[slot.strip()] = part.strip()
+    return parts
+
+
+def _road(road, grade):
+    from powerbond.vehicles.run import constant_grade, road_profile
+
+    if road and grade is not None:
+        raise ModelError("--road and --grade: give one of them")
+    return road_profile(road) if road else constant_grade(grade) if grade is not None else None
 
 
 @vehicle.command("ledger")
 @click.option("--vehicle", "vehicle_name", default="sedan", show_default=True, help="A built-in vehicle or a file.")
-@click.option("--cycle", default="udds", show_default=True, help="A shipped cycle or a CSV (t, speed).")
+@click.option("--cycle", help="A shipped cycle (default udds) or a CSV (t, speed).")
+@click.option("--pedals", help="Or a pedal profile (open loop): a shipped name or a CSV.")
+@click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART", help="Put a part in a slot. Repeatable.")
+@click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
 @click.option("--grade", type=float, help="A constant grade (rise/run).")
 @click.option("--out", type=click.Path(dir_okay=False), help="Write the ledger's entries as CSV.")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Draw it as a Sankey picture (PNG).")
 @guarded
-def vehicle_ledger(vehicle_name, cycle, grade, out, plot):
+def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, out, plot):
     """Where the fuel energy of a run went, per part and element; RK4 at 5 ms."""
     from powerbond.vehicles.ledger import ledger, sankey
-    from powerbond.vehicles.run import constant_grade, simulate_vehicle
+    from powerbond.vehicles.run import simulate_pedals, simulate_vehicle
 
-    bar = Progress(f"{vehicle_name} over {cycle}")
+    if cycle and pedals:
+        raise ModelError("--cycle and --pedals: give one of them")
+    scenario = pedals or cycle or "udds"
+    run = simulate_pedals if pedals else simulate_vehicle
+    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario}")
     try:
-        loaded, result, summary = simulate_vehicle(vehicle_name, cycle, method="rk4", dt=0.005, energy=True,
-                                                   road=constant_grade(grade) if grade is not None else None,
-                                                   progress=bar)
+        loaded, result, summary = run(vehicle_name, scenario, method="rk4", dt=0.005, energy=True,
+                                      parts=_parts(part_specs), road=_road(road, grade), progress=bar)
+    except SimulationError as error:
+        raise ModelError(f"no ledger: the run failed ({error}); a ledger needs a complete run") from None
     finally:
         bar.close()
     book = ledger(loaded, result)

@@ -14,7 +14,8 @@ Mode changes are events located by the solver, never a sign test inside the righ
 
 * lock: slipping and f crosses zero → stuck if backward ≤ hold ≤ forward, else it slips the other way;
 * unlock: stuck and hold rises through forward (slip forward) or falls through backward (backward);
-* at the start: stuck if f = 0 and the hold is within capacity, else slipping in the sign of f.
+* at the start: stuck if f = 0 and the hold is strictly within capacity, else slipping in the sign of f
+  (or the way the hold pushes).
 
 The slip is then exactly constant while stuck (zero up to the root-finding tolerance at the lock),
 and every change of mode is one event.
@@ -87,8 +88,10 @@ def friction_events(form: CausalForm) -> list[EventCode]:
                                     ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(1)))))
         events.append(EventCode(f"{f.name}.unlock_backward", f.backward - f.hold, 1, stuck,
                                 ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(-1)))))
-        at_rest = sympy.Eq(f.flow, 0)
-        start_stuck = sympy.Piecewise((holds, at_rest), (0, True))
+        # at the start stuck only strictly within the capacity: an unlock event must see its function
+        # rise from below zero (a zero capacity holding zero would never let go)
+        strictly = f.backward < f.hold if f.forward is None else sympy.And(f.backward < f.hold, f.hold < f.forward)
+        start_stuck = sympy.Piecewise((1, sympy.And(sympy.Eq(f.flow, 0), strictly)), (0, True))
         events.append(EventCode(f"{f.name}.start", sympy.Integer(0), 0, None,
                                 ((f.stuck, start_stuck), (f.direction, moving)), initial=True))
     return events

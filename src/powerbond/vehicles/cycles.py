@@ -69,27 +69,38 @@ def load_cycle(name_or_path: str | Path) -> Cycle:
         text = (resources.files("powerbond") / "data" / "cycles" / f"{name}.csv").read_text("utf-8-sig")
         return _parse(text, name=name, shown=shown)
     path = Path(name_or_path)
-    shown = str(name_or_path)
     if not path.exists() and isinstance(name_or_path, str) and path.suffix == "" and len(path.parts) == 1:
         raise ModelError(f"unknown drive cycle '{name_or_path}': the shipped cycles are {', '.join(CYCLES)}; "
                          "or give the path of a CSV file")
+    shown = str(name_or_path)
+    text = read_text(path, shown=shown)
+    return _parse(text, name=path.stem, shown=shown)
+
+
+def read_text(path: Path, *, shown: str) -> str:
+    """The UTF-8 text of a data file; a missing, unreadable or binary file is a ModelError naming it."""
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        return path.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
         raise ModelError(f"no such file (looked for {path.resolve()})", source=shown) from None
     except UnicodeDecodeError as error:
         raise ModelError(f"not UTF-8 text ({error.reason} at byte {error.start})", source=shown) from None
     except OSError as error:
         raise ModelError(f"cannot read the file: {error.strerror or error}", source=shown) from None
-    return _parse(text, name=path.stem, shown=shown)
 
 
-def _parse(text: str, *, name: str, shown: str) -> Cycle:
+def csv_rows(text: str, *, shown: str) -> tuple[int, list[str], list[tuple[int, list[str]]]]:
+    """The header's line number, the header cells and the non-empty data rows (line number, cells)."""
     reader = csv.reader(io.StringIO(text))
     rows = [(reader.line_num, cells) for cells in ([c.strip() for c in r] for r in reader) if any(cells)]
     if not rows:
         raise ModelError("is empty", source=shown)
     (first, header), *rows = rows
+    return first, header, rows
+
+
+def _parse(text: str, *, name: str, shown: str) -> Cycle:
+    first, header, rows = csv_rows(text, shown=shown)
     lower = [h.lower() for h in header]
     columns = "columns: " + ", ".join(h or "(no name)" for h in header)
     time_col = next((i for i, h in enumerate(lower) if h in TIME_NAMES), None)
@@ -108,18 +119,18 @@ def _parse(text: str, *, name: str, shown: str) -> Cycle:
         raise ModelError(problems, source=shown)
     speed_col = speed_cols[0]
     lines = np.array([n for n, _ in rows])
-    time = _numbers(rows, time_col, header, problems)
-    speed = _numbers(rows, speed_col, header, problems)
+    time = column_numbers(rows, time_col, header, problems)
+    speed = column_numbers(rows, speed_col, header, problems)
     if speed is not None:
         speed = speed * SPEED_COLUMNS[lower[speed_col]]
-        _first_bad(speed < 0, lines, problems, lambda i: f"column '{header[speed_col]}': speed "
+        first_bad(speed < 0, lines, problems, lambda i: f"column '{header[speed_col]}': speed "
                    f"{rows[i][1][speed_col]} is negative")
     if time is not None:
         step = np.diff(time)
-        if _first_bad(np.r_[False, step <= 0], lines, problems, lambda i: f"column '{header[time_col]}': time "
+        if first_bad(np.r_[False, step <= 0], lines, problems, lambda i: f"column '{header[time_col]}': time "
                       f"must increase strictly: {time[i - 1]:g} then {time[i]:g}") is None:
             limit = min(MAX_STEP, MAX_STEP_RATIO * float(np.median(step)))
-            _first_bad(np.r_[False, step > limit], lines, problems, lambda i: f"column '{header[time_col]}': "
+            first_bad(np.r_[False, step > limit], lines, problems, lambda i: f"column '{header[time_col]}': "
                        f"gap in time: {step[i - 1]:g} s from t = {time[i - 1]:g} to t = {time[i]:g} s "
                        f"(a step may be at most {MAX_STEP:g} s and {MAX_STEP_RATIO:g} times the median step, "
                        f"{np.median(step):g} s)")
@@ -128,7 +139,7 @@ def _parse(text: str, *, name: str, shown: str) -> Cycle:
     return Cycle(name, time, speed)
 
 
-def _numbers(rows, column: int, header: list[str], problems: list[Problem]) -> np.ndarray | None:
+def column_numbers(rows, column: int, header: list[str], problems: list[Problem]) -> np.ndarray | None:
     """The column's cells as finite floats, or ``None`` after a problem naming the first bad cell."""
     values, bad = [], []
     for n, cells in rows:
@@ -148,7 +159,7 @@ def _numbers(rows, column: int, header: list[str], problems: list[Problem]) -> n
     return None
 
 
-def _first_bad(mask: np.ndarray, lines: np.ndarray, problems: list[Problem], message) -> int | None:
+def first_bad(mask: np.ndarray, lines: np.ndarray, problems: list[Problem], message) -> int | None:
     """Add a problem at the first index where ``mask`` holds (``message(index)``); the index, or ``None``."""
     where = np.flatnonzero(mask)
     if where.size == 0:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from powerbond.errors import ModelError, Problem
 from powerbond.expr import evaluate
 from powerbond.graph import Kind
 
@@ -96,7 +97,13 @@ def energy_network(graph, start: str) -> set[str]:
 
 def ledger(model, result, *, heating_value: float = FuelProperties.heating_value,
            combustion: str = COMBUSTION) -> Ledger:
-    """The ledger of ``result``, a run of ``model`` with ``activity="energy"``."""
+    """The ledger of ``result``, a complete run of ``model`` with ``activity="energy"``; a failed
+    (partial) run or one without the energy integrals is a ModelError."""
+    if not result.success:
+        raise ModelError(Problem(f"the run failed ({result.message}); a ledger needs a complete run", "ledger"))
+    if ENERGY + combustion not in result.state_names:
+        raise ModelError(Problem(f"the run has no energy integrals ('{ENERGY}{combustion}'): simulate with "
+                                 "activity='energy' (simulate_vehicle(..., energy=True))", "ledger"))
     graph, values = model.graph, model.parameter_values()
     network = energy_network(graph, combustion)
     entries, pseudo = [], 0.0
@@ -114,6 +121,8 @@ def ledger(model, result, *, heating_value: float = FuelProperties.heating_value
             entries.append(Entry(part, name, "loss", integral))
         elif name.endswith(".slope"):
             entries.append(Entry(part, name, "potential", _potential(graph, result, values)))
+        elif name.endswith(".weight"):   # gravity on the body's heave: m g Δz, its own ∫ P dt
+            entries.append(Entry(part, name, "potential", integral))
         else:
             entries.append(Entry(part, name, "converter" if part == "converter" else "source", integral))
     fuel = heating_value * float(result["fuel_used"][-1] - result["fuel_used"][0])

@@ -39,29 +39,41 @@ class FuelProperties:
 
 @dataclass(frozen=True)
 class Summary:
-    """What a run over a cycle gave: distance, fuel, consumption, speed error, shifts."""
+    """What a run gave: distance, fuel, consumption, shifts, top speed, 0–100 km/h; over a cycle
+    also how well the trace was followed (``None`` for an open-loop pedal scenario)."""
 
     vehicle: str
-    cycle: str
+    cycle: str                 # the cycle's or the pedal profile's name
     distance_m: float
     fuel_kg: float
     fuel_l: float
     fuel_energy_j: float
     l_per_100km: float
     mpg_us: float
-    max_speed_error_mps: float
-    max_speed_error_at_s: float
+    max_speed_error_mps: float | None
+    max_speed_error_at_s: float | None
     shifts: int
+    top_speed_mps: float
+    time_to_100kmh_s: float | None   # first time the speed reached 100 km/h [s], None if never
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
 
+    @property
+    def followed(self) -> bool:
+        """Within the EPA's 2 mph of the trace (an open-loop run has no trace: True)."""
+        return self.max_speed_error_mps is None or self.max_speed_error_mps <= TRACE_TOLERANCE
+
     def text(self) -> str:
-        followed = ("within" if self.max_speed_error_mps <= TRACE_TOLERANCE else "OUTSIDE")
-        return (f"{self.vehicle} over {self.cycle}: {self.distance_m / 1000:.3f} km, fuel {self.fuel_kg:.4f} kg "
+        head = (f"{self.vehicle} over {self.cycle}: {self.distance_m / 1000:.3f} km, fuel {self.fuel_kg:.4f} kg "
                 f"({self.fuel_l:.3f} L), {self.l_per_100km:.2f} L/100 km = {self.mpg_us:.1f} mpg (US), "
-                f"{self.shifts} shifts\n  largest speed error {self.max_speed_error_mps:.3f} m/s at "
-                f"t = {self.max_speed_error_at_s:g} s ({followed} the EPA's 2 mph = {TRACE_TOLERANCE:.3f} m/s)")
+                f"{self.shifts} shifts")
+        if self.max_speed_error_mps is None:
+            reached = (f"100 km/h at t = {self.time_to_100kmh_s:.2f} s" if self.time_to_100kmh_s is not None
+                       else "100 km/h not reached")
+            return head + f"\n  top speed {self.top_speed_mps * 3.6:.1f} km/h, {reached}"
+        return head + (f"\n  largest speed error {self.max_speed_error_mps:.3f} m/s at t = {self.max_speed_error_at_s:g} s "
+                       f"({'within' if self.followed else 'OUTSIDE'} the EPA's 2 mph = {TRACE_TOLERANCE:.3f} m/s)")
 
 
 def vehicle_path(vehicle: str) -> Path:
@@ -75,7 +87,7 @@ def vehicle_path(vehicle: str) -> Path:
     return path
 
 
-def cycle_inputs(cycle: Cycle) -> dict[str, Table]:
+def cycle_inputs(cycle: "Cycle") -> dict[str, Table]:
     """``v_ref`` and ``a_ref`` (central differences) as input tables."""
     time, speed = cycle.time, cycle.speed
     slope = np.gradient(speed, time)
@@ -101,21 +113,27 @@ def constant_grade(grade: float) -> Table:
     return Table.of("road_grade", (0.0, 1.0e7), (float(grade), float(grade)), source=f"grade {grade:g}")
 
 
-def summarize(result, *, vehicle: str, cycle: Cycle, fuel: FuelProperties = FuelProperties()) -> Summary:
+def summarize(result, *, vehicle: str, scenario: str, trace: bool = True,
+              fuel: FuelProperties = FuelProperties()) -> Summary:
     """Distance and fuel from the model's integrals ``distance`` and ``fuel_used`` (states: exact,
-    whatever the output sampling); the speed error at the output samples."""
+    whatever the output sampling); with ``trace`` the speed error against ``v_ref`` at the output samples."""
     t = np.asarray(result["t"])
     speed = np.asarray(result["vehicle_speed"])
     distance = float(result["distance"][-1] - result["distance"][0])
     fuel_kg = float(result["fuel_used"][-1] - result["fuel_used"][0])
     litres = fuel_kg / fuel.density
     per_100km = 100.0 * litres / (distance / 1000.0) if distance > 0 else float("inf")
-    error = np.abs(speed - np.asarray(result["v_ref"]))
-    worst = int(np.argmax(error))
+    error = worst = None
+    if trace:
+        gap = np.abs(speed - np.asarray(result["v_ref"]))
+        at = int(np.argmax(gap))
+        error, worst = float(gap[at]), float(t[at])
+    fast = np.flatnonzero(speed >= 100 / 3.6)
     gears = np.asarray(result["gear"])
-    return Summary(vehicle, cycle.name, distance, fuel_kg, litres, fuel_kg * fuel.heating_value, per_100km,
-                   235.215 / per_100km if per_100km > 0 else float("inf"), float(error[worst]), float(t[worst]),
-                   int(np.count_nonzero(np.diff(gears))))
+    return Summary(vehicle, scenario, distance, fuel_kg, litres, fuel_kg * fuel.heating_value, per_100km,
+                   235.215 / per_100km if per_100km > 0 else float("inf"), error, worst,
+                   int(np.count_nonzero(np.diff(gears))), float(np.max(speed)),
+                   float(t[fast[0]]) if fast.size else None)
 
 
 def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: float | None = None,
@@ -132,4 +150,24 @@ def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: 
     result = model.simulate(float(trace.duration), dt=dt, method=method, output_dt=output_dt, params=params,
                             inputs=cycle_inputs(trace), tables={"road_grade": road} if road is not None else None,
                             progress=progress, activity="energy" if energy else None)
-    return model, result, summarize(result, vehicle=vehicle, cycle=trace)
+    return model, result, summarize(result, vehicle=vehicle, scenario=trace.name)
+
+
+def simulate_pedals(vehicle: str = "sedan", pedals: str | Path = "step", *, dt: float | None = None,
+                    method: str | None = None, output_dt: float = 0.1, params: dict | None = None,
+                    parts: dict[str, str] | None = None, road: Table | None = None, progress=None,
+                    energy: bool = False):
+    """Run ``vehicle`` open loop: its driver slot holds ``driver_pedals`` fed by the pedal profile
+    ``pedals`` (a shipped name or a CSV, :mod:`powerbond.vehicles.scenarios`), for the profile's
+    duration; the other options as :func:`simulate_vehicle`. Returns ``(model, result, summary)``."""
+    from .scenarios import fit_problems, load_pedals
+
+    profile = load_pedals(pedals)
+    model = load_vehicle(vehicle_path(vehicle), parts, open_loop=True)
+    problems = fit_problems(profile, model.graph)
+    if problems:
+        raise ModelError(problems, source=profile.shown)
+    result = model.simulate(profile.duration, dt=dt, method=method, output_dt=output_dt, params=params,
+                            inputs=profile.inputs(), tables={"road_grade": road} if road is not None else None,
+                            progress=progress, activity="energy" if energy else None)
+    return model, result, summarize(result, vehicle=vehicle, scenario=profile.name, trace=False)

@@ -50,8 +50,9 @@ def slot_problems(tree: dict, source: str) -> list[Problem]:
             for slot, meaning in SLOTS.items() if slot not in instances]
 
 
-def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None) -> str:
-    """The vehicle file's text with ``parts`` (slot → part) swapped in; every slot checked."""
+def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None, *, open_loop: bool = False) -> str:
+    """The vehicle file's text with ``parts`` (slot → part) swapped in; every slot checked. With
+    ``open_loop`` the driver slot holds the ``driver_pedals`` part (pedal profiles as inputs)."""
     tree = yaml.safe_load(path.read_text(encoding="utf-8"))
     if not isinstance(tree, dict):
         raise ModelError(Problem("a vehicle file is a model file (a mapping of sections)", str(path)))
@@ -63,7 +64,10 @@ def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None) -> str:
             tree["submodels"][slot]["file"] = str(part_file(part))
     if problems:
         raise ModelError(problems, source=str(path))
-    return yaml.safe_dump(tree, sort_keys=False) if parts else path.read_text(encoding="utf-8")
+    if open_loop:
+        tree["submodels"]["driver"] = {"file": str(part_file("driver_pedals"))}
+    changed = parts or open_loop
+    return yaml.safe_dump(tree, sort_keys=False) if changed else path.read_text(encoding="utf-8")
 
 
 def schedule_problems(graph) -> list[Problem]:
@@ -89,13 +93,14 @@ def schedule_problems(graph) -> list[Problem]:
     return found
 
 
-def load_vehicle(path: Path, parts: dict[str, str | Path] | None = None):
-    """The vehicle at ``path`` as a :class:`~powerbond.Model`, with ``parts`` swapped in."""
+def load_vehicle(path: Path, parts: dict[str, str | Path] | None = None, *, open_loop: bool = False):
+    """The vehicle at ``path`` as a :class:`~powerbond.Model`, with ``parts`` swapped in (and the
+    pedal driver with ``open_loop``: :func:`vehicle_text`)."""
     from powerbond.modelfile import loads_graph
     from powerbond.simulation.model import Model
 
     swapped = ", ".join(f"{slot}={part}" for slot, part in (parts or {}).items())
-    graph, settings = loads_graph(vehicle_text(path, parts), base_dir=path.parent,
+    graph, settings = loads_graph(vehicle_text(path, parts, open_loop=open_loop), base_dir=path.parent,
                                   source=f"{path} with {swapped}" if swapped else str(path))
     problems = schedule_problems(graph)
     if problems:
