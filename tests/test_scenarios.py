@@ -188,3 +188,15 @@ def test_a_failed_run_still_writes_what_it_computed(tmp_path):
 
     written = pandas.read_csv(out)
     assert 9.0 < written["t"].iloc[-1] <= 10.0 and written["vehicle_speed"].iloc[-1] > 10
+
+
+def test_a_swapped_part_keeps_the_slot_parameters_it_has():
+    """The SUV's body slot passes pitch parameters (wheelbase L, CG height h); the simple body has
+    none: they are dropped, its mass kept."""
+    from powerbond.vehicles.run import vehicle_path
+    from powerbond.vehicles.slots import load_vehicle
+
+    pitched = load_vehicle(vehicle_path("suv")).parameter_values()
+    simple = load_vehicle(vehicle_path("suv"), {"body": "body"}).parameter_values()
+    assert "body.L" in pitched and "body.L" not in simple
+    assert simple["body.m"] == pitched["body.m"] == 1600

@@ -5,7 +5,8 @@ name: sedan
 description: >
   Compact sedan, 2.0 L mean-value engine, torque converter, four-speed automatic with a shift
   schedule, final drive and half shafts, driven front wheels with brakes and slip tyres, body with
-  road load; a PI driver with feed-forward follows the speed trace v_ref.
+  road load, heave and pitch on struts (the front tyres' load follows them); a PI driver with
+  feed-forward follows the speed trace v_ref.
 parameters: {}
 tables:             # the road: grade (rise/run) over distance [m]; replaced by `--road FILE.csv`
   road_grade: {x: [0, 1000000], values: [0, 0]}
@@ -31,9 +32,9 @@ submodels:
   final_drive:  {file: parts/final_drive.yaml}
   wheel_left:   {file: parts/wheel.yaml, signals: {brake: driver.brake}}
   wheel_right:  {file: parts/wheel.yaml, signals: {brake: driver.brake}}
-  tyre_left:    {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed}}
-  tyre_right:   {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed}}
-  body:         {file: parts/body.yaml, signals: {grade: road_grade(body.distance)}}
+  tyre_left:    {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed, normal_load: body.front_load/2}}
+  tyre_right:   {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed, normal_load: body.front_load/2}}
+  body:         {file: parts/body_pitch.yaml, signals: {grade: road_grade(body.distance)}}   # heave and pitch on struts; parts/body.yaml: longitudinal only
   driver:
     file: parts/driver_pi.yaml
     parameters: {m_eq: body.m_eq, F_0: body.C_rr*body.m*body.g, F_2: 0.5*body.rho_a*body.C_d*body.A_f,

@@ -61,13 +61,26 @@ def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None, *, open
         if slot not in SLOTS:
             problems.append(Problem(f"unknown slot '{slot}' (slots: {', '.join(SLOTS)})", "--part"))
         elif slot in (tree.get("submodels") or {}):
-            tree["submodels"][slot]["file"] = str(part_file(part))
+            tree["submodels"][slot] = _swapped(tree["submodels"][slot], part_file(part))
     if problems:
         raise ModelError(problems, source=str(path))
     if open_loop:
         tree["submodels"]["driver"] = {"file": str(part_file("driver_pedals"))}
     changed = parts or open_loop
     return yaml.safe_dump(tree, sort_keys=False) if changed else path.read_text(encoding="utf-8")
+
+
+def _swapped(instance: dict, path: Path) -> dict:
+    """The slot's instance with the part at ``path``: the slot's parameter values and signal
+    connections kept where the new part has that parameter or signal input, the others dropped
+    (a body without pitch takes no wheelbase)."""
+    declared = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    swapped = {**instance, "file": str(path)}
+    for section in ("parameters", "signals"):
+        if isinstance(instance.get(section), dict):
+            known = declared.get(section) or {}
+            swapped[section] = {name: value for name, value in instance[section].items() if name in known}
+    return swapped
 
 
 def schedule_problems(graph) -> list[Problem]:

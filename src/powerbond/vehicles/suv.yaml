@@ -6,7 +6,8 @@ name: suv
 description: >
   Compact SUV, 2.4 L mean-value engine, torque converter, four-speed automatic with a shift
   schedule, final drive and half shafts, driven front wheels with brakes and slip tyres, body with
-  road load; a PI driver with feed-forward follows the speed trace v_ref.
+  road load, heave and pitch on struts (the front tyres' load follows them); a PI driver with
+  feed-forward follows the speed trace v_ref.
 parameters: {}
 tables:             # the road: grade (rise/run) over distance [m]; replaced by `--road FILE.csv`
   road_grade: {x: [0, 1000000], values: [0, 0]}
@@ -35,11 +36,17 @@ submodels:
   final_drive:  {file: parts/final_drive.yaml, parameters: {R_FD: 4.36, k_s: 8000}}
   wheel_left:   {file: parts/wheel.yaml, parameters: {r_w: 0.335, J_w: 1.2, T_b_max: 1700}, signals: {brake: driver.brake}}
   wheel_right:  {file: parts/wheel.yaml, parameters: {r_w: 0.335, J_w: 1.2, T_b_max: 1700}, signals: {brake: driver.brake}}
-  tyre_left:    {file: parts/tyre_magic.yaml, parameters: {F_z: 4340}, signals: {vehicle_speed: vehicle_speed}}
-  tyre_right:   {file: parts/tyre_magic.yaml, parameters: {F_z: 4340}, signals: {vehicle_speed: vehicle_speed}}
+  tyre_left:    {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed, normal_load: body.front_load/2}}
+  tyre_right:   {file: parts/tyre_magic.yaml, signals: {vehicle_speed: vehicle_speed, normal_load: body.front_load/2}}
   body:
-    file: parts/body.yaml
-    parameters: {m: 1600, J_nd: 2.2, r_w: 0.335, C_d: 0.40, A_f: 2.6}
+    file: parts/body_pitch.yaml
+    # 2003 CR-V: wheelbase 2620 mm, about 57 % on the front axle (s_nd 0.43: a = 1.127 m, b = 1.493 m),
+    # centre of gravity higher than the sedan's (0.65 m); J_y = m (0.46 L)^2 ≈ 2300 kg m^2 (the
+    # sedan's radius of gyration over wheelbase); ride rates for 1.2 Hz front and 1.4 Hz rear on
+    # the axles' sprung loads 912 and 688 kg (51.8 and 53.2 kN/m), dampers for a damping ratio 0.3
+    # of each axle alone, c = 0.6 sqrt(k m_axle) (docs/suspension.md)
+    parameters: {m: 1600, J_nd: 2.2, r_w: 0.335, C_d: 0.40, A_f: 2.6, s_nd: 0.43,
+                 L: 2.62, h: 0.65, J_y: 2300, k_f: 52000, k_r: 53000, c_f: 4100, c_r: 3600}
     signals: {grade: road_grade(body.distance)}
   driver:
     file: parts/driver_pi.yaml

@@ -3,6 +3,8 @@
 #   m dv/dt = F_x - 1/2 rho_a C_d A v|v| - C_rr s_nd m g tanh(v / v_rr) - m g sin(atan(grade))
 # with the rolling resistance of the non-driven wheels (a share s_nd of the weight; the driven
 # tyres have their own) and their inertia J_nd / r^2 in the mass. Signal input: grade (rise/run).
+# Signal out: front_load, the driven (front) axle's static normal force (1 - s_nd) m g
+# [N], for the tyres (body_pitch.yaml has the same signal following pitch and acceleration).
 name: body
 parameters:
   m: 1300           # curb mass plus driver [kg]
@@ -20,6 +22,7 @@ parameters:
 signals:
   grade: 0
   distance: {der: chassis.f}       # ∫ v dt [m]
+  front_load: (1 - s_nd)*m*g       # the front axle's normal force [N] (flat road, at rest)
 elements:
   chassis:  {type: '1'}                  # vehicle speed v [m/s]
   mass:     {type: I, inertia: m_eq, p0: m_eq*v_0}
