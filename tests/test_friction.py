@@ -137,3 +137,63 @@ def test_two_clutches_in_series_lock_one_after_the_other():
     assert result.event_times("B.lock") == pytest.approx([6.0], abs=1e-9)
     assert result["J3.f"][-1] == pytest.approx(21.0 + 4 * 2.25, abs=1e-9)
     assert result["A.e"][-1] == pytest.approx(7.75) and result["B.e"][-1] == pytest.approx(5.5)
+
+
+BRAKE_AT_REST = """
+name: brake_at_rest
+parameters: {J: 1.0, T_max: 10}
+signals:
+  cap: T_max*clamp(t - 1, 0, 1)
+elements:
+  hub: {type: '1'}
+  flywheel: {type: I, inertia: J}
+  brake: {type: R, friction: cap}
+  push: {type: Se, effort: "3*(t > 2.5)*(t < 3.5)"}
+bonds:
+  - [hub, flywheel]
+  - [hub, brake]
+  - [push, hub]
+"""
+
+CAPACITY_DROPPED = """
+name: capacity_dropped
+parameters: {J: 2.0}
+discrete:
+  cap: 10
+events:
+  release: {when: t - 1, do: {cap: 0}}
+elements:
+  hub: {type: '1'}
+  flywheel: {type: I, inertia: J}
+  brake: {type: R, friction: cap}
+  push: {type: Se, effort: 5}
+bonds:
+  - [hub, flywheel]
+  - [hub, brake]
+  - [push, hub]
+"""
+
+
+@pytest.mark.parametrize("method", ["rk4", "euler-si", "LSODA"])
+def test_a_brake_applied_to_a_wheel_at_rest_holds_it(method):
+    """Zero capacity at rest starts slipping (nothing to hold); when the capacity rises the lock
+    must fire although the slip leaves exactly zero, so a push below the capacity moves nothing."""
+    from powerbond.modelfile import loads_graph
+
+    graph, _ = loads_graph(BRAKE_AT_REST)
+    result = powerbond.Model(graph).simulate(5.0, method=method, dt=0.01, output_dt=0.05)
+    assert np.max(np.abs(result["flywheel.f"])) < 1e-9
+    assert [name for _, name in result.events] == ["brake.start", "brake.lock"]
+
+
+@pytest.mark.parametrize("method", ["rk4", "euler-si", "LSODA"])
+def test_a_capacity_dropped_by_an_event_lets_go_at_once(method):
+    """Stuck under 5 N m against 10 N m; an event sets the capacity to 0 at t = 1: it unlocks at that
+    instant and the flywheel accelerates at 5 / J: w = 2.5 (t − 1)."""
+    from powerbond.modelfile import loads_graph
+
+    graph, _ = loads_graph(CAPACITY_DROPPED)
+    result = powerbond.Model(graph).simulate(2.0, method=method, dt=0.01, output_dt=0.05)
+    assert (1.0, "brake.unlock_forward") in [(round(t, 9), name) for t, name in result.events]
+    t = np.asarray(result.t)
+    assert np.allclose(np.asarray(result["flywheel.f"]), 2.5 * np.maximum(t - 1.0, 0.0), atol=1e-6)

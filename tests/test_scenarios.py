@@ -200,3 +200,29 @@ def test_a_swapped_part_keeps_the_slot_parameters_it_has():
     simple = load_vehicle(vehicle_path("suv"), {"body": "body"}).parameter_values()
     assert "body.L" in pitched and "body.L" not in simple
     assert simple["body.m"] == pitched["body.m"] == 1600
+
+
+def test_the_manual_sedan_runs_its_own_launch_and_refuses_a_cycle():
+    own = CliRunner().invoke(main, ["vehicle", "simulate", "--vehicle", "sedan-manual"])
+    assert own.exit_code == 0, own.output
+    assert "its own driver" in own.output and "100 km/h at t =" in own.output
+    cycle = CliRunner().invoke(main, ["vehicle", "simulate", "--vehicle", "sedan-manual", "--cycle", "udds"])
+    assert cycle.exit_code == 2 and "no driver that follows a cycle" in cycle.output
+
+
+def test_a_gear_the_manual_gearbox_lacks_is_refused(tmp_path):
+    path = tmp_path / "pedals.csv"
+    path.write_text("t,throttle,clutch,gear\n0,0,0,1\n5,0.5,1,1\n5.1,0.5,1,6\n")
+    outcome = CliRunner().invoke(main, ["vehicle", "simulate", "--vehicle", "sedan-manual", "--pedals", str(path)])
+    assert outcome.exit_code == 2
+    assert "line 4: column 'gear': the gearbox has gears 1 … 5, not 6" in outcome.output
+
+
+def test_a_brake_pressed_on_a_standing_manual_car_holds_it(tmp_path):
+    """Clutch open, brake released for 1 s, then pressed: the brakes, slipping at zero capacity
+    until then, must lock as their capacity rises, not drive the car backwards."""
+    path = tmp_path / "pedals.csv"
+    path.write_text("t,throttle,brake,clutch,gear\n0,0,0,0,1\n1,0,0,0,1\n2,0,1,0,1\n5,0,1,0,1\n")
+    _, result, _ = simulate_pedals("sedan-manual", path, method="rk4", dt=0.001, output_dt=0.01)
+    assert np.max(np.abs(np.asarray(result["vehicle_speed"]))) < 1e-3
+    assert np.all(np.asarray(result["wheel_left.brakes.stuck"])[np.asarray(result["t"]) > 2.1] == 1)

@@ -227,7 +227,7 @@ def test_a_vehicle_without_a_slot_or_with_a_part_on_the_wrong_ports_is_refused(t
     broken.write_text(text.replace("file: parts/", f"file: {PARTS}/"))
     with pytest.raises(ModelError, match="the vehicle has no slot 'body'"):
         load_vehicle(broken)
-    with pytest.raises(ModelError, match=r"submodel 'wheel_left': 'brake' is not a signal of body"):
+    with pytest.raises(ModelError, match=r"'axle' is not a port of submodel instance 'wheel_left' \(its ports: drive\)"):
         load_vehicle(vehicle_path("sedan"), {"wheel_left": "body"})
 
 

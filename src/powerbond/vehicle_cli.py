@@ -40,9 +40,9 @@ def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, p
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
     if cycle and pedals:
         raise ModelError("--cycle and --pedals: give one of them (a driver follows a cycle; pedals drive open loop)")
-    scenario = pedals or cycle or "udds"
+    scenario = pedals or cycle
     run = simulate_pedals if pedals else simulate_vehicle
-    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario}")
+    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario or 'its cycle'}")
     try:
         loaded, result, summary = run(vehicle_name, scenario, dt=dt, parts=_parts(part_specs),
                                       road=_road(road, grade), progress=bar)
@@ -59,7 +59,7 @@ def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, p
         from powerbond.simulation.plot import plot_result
 
         shown = ["vehicle_speed", "engine_speed", "gear", "throttle", "brake"]
-        plot_result(result, plot, signals=shown if pedals else ["v_ref"] + shown,
+        plot_result(result, plot, signals=shown if summary.max_speed_error_mps is None else ["v_ref"] + shown,
                     title=f"{loaded.name} {'on' if pedals else 'over'} {summary.cycle}")
     if summary_path:
         with open(summary_path, "w", encoding="utf-8") as handle:
@@ -105,9 +105,9 @@ def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, out, pl
 
     if cycle and pedals:
         raise ModelError("--cycle and --pedals: give one of them")
-    scenario = pedals or cycle or "udds"
+    scenario = pedals or cycle
     run = simulate_pedals if pedals else simulate_vehicle
-    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario}")
+    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario or 'its cycle'}")
     try:
         loaded, result, summary = run(vehicle_name, scenario, method="rk4", dt=0.005, energy=True,
                                       parts=_parts(part_specs), road=_road(road, grade), progress=bar)

@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 
 from powerbond.codegen.compiled import ERR_METHOD, ERR_NONFINITE, ERR_SINGULAR, ERR_ZENO, INITIAL
+from powerbond.equations.program import FROM_ZERO, SETTLED
 from powerbond.codegen.pyruntime import _lu, _lu_solve
 
 STATE_LIMIT = 1e150
@@ -82,6 +83,8 @@ def _crossed(direction, ga, gb) -> bool:
         return ga > 0.0 and gb <= 0.0
     if direction == 0:
         return (ga < 0.0 and gb >= 0.0) or (ga > 0.0 and gb <= 0.0)
+    if direction in (FROM_ZERO, SETTLED):
+        return (ga < 0.0 and gb >= 0.0) or (ga <= 0.0 and gb > 0.0)
     return False
 
 
@@ -118,6 +121,22 @@ class _Events:
             return 0, [0.0] * (2 * self.nea)
         g, rc = mod.events_list(t0, x, p, work)
         return rc, g
+
+    def settle(self, t, x, g):
+        """``pb_settle``: fire the unlocks left inconsistent after a firing; ``(status, g)``."""
+        for _ in range(self.n + 1):
+            k = next((k for k in range(self.n) if self.directions[k] == SETTLED and g[self.nea + k] != 0.0
+                      and g[k] > 0.0), None)
+            if k is None:
+                return 0, g
+            rc = self.mod.apply_list(k, t, x, self.p, self.work)
+            if rc:
+                return rc, g
+            self.record(t, k)
+            g, rc = self.mod.events_list(t, x, self.p, self.work)
+            if rc:
+                return rc, g
+        return ERR_ZENO, g
 
     def locate(self, k, a, xa, glo, hi, ghi):
         """``(status, t)``: the crossing of event k in (a, hi], the far side of a bracket of width
@@ -199,6 +218,9 @@ class _Events:
                 self.record(t_hit, k)
             if fired:
                 gb, rc = mod.events_list(t_hit, x, p, work)
+                if rc:
+                    return rc
+                rc, gb = self.settle(t_hit, x, gb)
                 if rc:
                     return rc
                 stalled = 0 if t_hit - a > EVENT_STALL * max(1.0, abs(t_hit)) else stalled + 1

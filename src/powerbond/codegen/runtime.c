@@ -20,6 +20,8 @@
 /* events firing less than this (relative) time apart do not advance time: 2x the location tolerance */
 #define PB_EVENT_STALL 2e-13
 #define PB_EVENT_INITIAL 2
+#define PB_EVENT_FROM_ZERO 3
+#define PB_EVENT_SETTLED 4
 #define PB_STATE_LIMIT 1e150
 #define PB_NEWTON_MAXIT 50
 #define PB_NEWTON_RTOL 1e-12
@@ -301,14 +303,33 @@ static int pb_write_row(int k, double t, const double *x, const double *p, doubl
  * either) within a step while its guard holds at the step's start and at the crossing. The crossing
  * is located by regula falsi (Illinois) on the time, each trial point a fresh step of the same
  * method from the step's start; the step then ends at the bracket's far side (the condition has
- * crossed), the events fire in declaration order, and the step goes on from there. */
+ * crossed), the events fire in declaration order, and the step goes on from there. A friction's
+ * lock (PB_EVENT_FROM_ZERO) and unlock (PB_EVENT_SETTLED) rise from exactly zero too; after any
+ * firing an unlock also fires at once where its guard holds and its condition is above zero (pb_settle). */
 typedef struct { double *t; int *k; int cap; int n; } pb_log;
 
 static int pb_crossed(int direction, double ga, double gb) {
     if (direction == 1) return ga < 0.0 && gb >= 0.0;
     if (direction == -1) return ga > 0.0 && gb <= 0.0;
     if (direction == 0) return (ga < 0.0 && gb >= 0.0) || (ga > 0.0 && gb <= 0.0);
+    if (direction == PB_EVENT_FROM_ZERO || direction == PB_EVENT_SETTLED) return (ga < 0.0 && gb >= 0.0) || (ga <= 0.0 && gb > 0.0);
     return 0;
+}
+
+/* After events at t: fire every unlock left inconsistent (guard holding, condition > 0), again until
+ * none is; g is refreshed. */
+static int pb_settle(double t, double *x, double *p, double *work, double *g, pb_log *log) {
+    int rc;
+    for (int round = 0; round <= PB_NEVENT; ++round) {
+        int k = 0;
+        while (k < PB_NEVENT && !(pb_event_direction[k] == PB_EVENT_SETTLED && g[PB_NEA + k] != 0.0 && g[k] > 0.0)) ++k;
+        if (k == PB_NEVENT) return 0;
+        if ((rc = pb_event_apply_impl(k, t, x, p, work))) return rc;
+        if (log->n < log->cap) { log->t[log->n] = t; log->k[log->n] = k; }
+        log->n++;
+        if ((rc = pb_events_impl(t, x, p, g, work))) return rc;
+    }
+    return PB_ERR_ZENO;
 }
 
 static int pb_armed(int k, const double *ga, const double *gb) {
@@ -368,6 +389,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
         }
         if (n_fired) {
             if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
+            if ((rc = pb_settle(t_hit, x, p, work, gb, log))) return rc;
             stalled = t_hit - a > PB_EVENT_STALL * fmax(1.0, fabs(t_hit)) ? 0 : stalled + 1;
             if (stalled > PB_ZENO_LIMIT) return PB_ERR_ZENO;
         }

@@ -29,7 +29,7 @@ from powerbond.errors import ModelError, Problem
 
 from .derive import CausalForm, Node
 from .jacobian import partial
-from .program import EventCode, Step
+from .program import FROM_ZERO, SETTLED, EventCode, Step
 from .dependent import resolve
 
 HALF = sympy.Rational(1, 2)
@@ -81,12 +81,12 @@ def friction_events(form: CausalForm) -> list[EventCode]:
         # other way turns it back at the next crossing); exactly at rest, the way the hold pushes
         moving = sympy.Piecewise((-1, f.flow < 0), (1, f.flow > 0), (pushed, True)) \
             if f.forward is not None else sympy.Integer(-1)
-        events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, 1, slipping,
+        events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, FROM_ZERO, slipping,
                                 ((f.stuck, holds), (f.direction, moving))))
         if f.forward is not None:
-            events.append(EventCode(f"{f.name}.unlock_forward", f.hold - f.forward, 1, stuck,
+            events.append(EventCode(f"{f.name}.unlock_forward", f.hold - f.forward, SETTLED, stuck,
                                     ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(1)))))
-        events.append(EventCode(f"{f.name}.unlock_backward", f.backward - f.hold, 1, stuck,
+        events.append(EventCode(f"{f.name}.unlock_backward", f.backward - f.hold, SETTLED, stuck,
                                 ((f.stuck, sympy.Integer(0)), (f.direction, sympy.Integer(-1)))))
         # at the start stuck only strictly within the capacity: an unlock event must see its function
         # rise from below zero (a zero capacity holding zero would never let go)

@@ -51,10 +51,16 @@ class ImplicitBlock:
 Step = Union[Assign, ImplicitBlock]
 
 
+#: Event directions of a friction element's mode changes (docs/conventions.md §6): its lock rises
+#: from exactly zero too (a slip leaving rest); its unlock as well, and it also fires at once wherever
+#: another firing leaves its guard holding and its condition above zero (a capacity dropped by an event).
+FROM_ZERO, SETTLED = 3, 4
+
+
 @dataclass(frozen=True)
 class EventCode:
     """Event ``name``: when ``condition`` crosses zero in ``direction`` (+1 rising: from < 0 to >= 0,
-    −1 falling, 0 both) while ``guard`` (a condition or None) holds, assign ``target = expr`` for
+    −1 falling, 0 both; :data:`FROM_ZERO` and :data:`SETTLED` for friction modes) while ``guard`` (a condition or None) holds, assign ``target = expr`` for
     each assignment, every value computed before any is written. ``initial`` events are applied
     once at the start instead."""
 

@@ -28,6 +28,7 @@ import numpy as np
 from scipy import integrate as spi
 
 from powerbond.codegen.compiled import INITIAL, CompiledSystem
+from powerbond.equations.program import FROM_ZERO, SETTLED
 from powerbond.errors import SimulationError
 
 FIXED = ("rk4", "euler-si")
@@ -163,9 +164,12 @@ def _start_events(system, t0: float, x, p, log) -> None:
 
 
 def _crossed(direction: int, before: float, after: float) -> bool:
-    """The event rule of runtime.c: rising from < 0 to >= 0, falling from > 0 to <= 0, or either."""
-    rising = before < 0.0 <= after
+    """The event rule of runtime.c: rising from < 0 to >= 0, falling from > 0 to <= 0, or either; a
+    friction's lock and unlock rise from exactly zero too."""
+    rising = before < 0.0 <= after or (direction in (FROM_ZERO, SETTLED) and before <= 0.0 < after)
     falling = before > 0.0 >= after
+    if direction in (FROM_ZERO, SETTLED):
+        return rising
     return rising if direction == 1 else falling if direction == -1 else (direction == 0 and (rising or falling))
 
 
@@ -174,6 +178,18 @@ def _armed(system, before, after) -> list[int]:
     (g0, guard0), (g1, _) = before, after
     return [k for k, d in enumerate(system.event_directions)
             if d != INITIAL and guard0[k] and _crossed(d, g0[k], g1[k])]
+
+
+def _settle(system, t: float, x, p, log) -> None:
+    """runtime.c's pb_settle: fire the unlocks left inconsistent after a firing."""
+    for _ in range(len(system.event_names) + 1):
+        g, guard = system.events(t, x, p)
+        due = [k for k, d in enumerate(system.event_directions) if d == SETTLED and guard[k] and g[k] > 0.0]
+        if not due:
+            return
+        system.apply_event(due[0], t, x, p)
+        log.append((float(t), system.event_names[due[0]]))
+    raise SimulationError("friction modes kept changing without time advancing", time=t)
 
 
 def _locate(system, k, p, dense, lo, g_lo, hi, g_hi) -> float:
@@ -254,6 +270,8 @@ def _segment(system, method, a, b, seg_times, x, p, rtol, atol, max_step, rows: 
                     for k in fired:
                         system.apply_event(k, t_new, x_old, p)
                         rows.events.append((float(t_new), system.event_names[k]))
+                    if fired:
+                        _settle(system, t_new, x_old, p, rows.events)
                     advanced = t_new - last_event > EVENT_STALL * max(1.0, abs(t_new))
                     stalled = 0 if advanced else stalled + len(fired)
                     last_event = t_new if fired else last_event

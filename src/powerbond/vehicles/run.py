@@ -23,7 +23,7 @@ from .cycles import Cycle, load_cycle
 from .slots import load_vehicle
 
 #: Built-in vehicles: name → model file in this package.
-VEHICLES = {"sedan": "sedan.yaml", "suv": "suv.yaml"}
+VEHICLES = {"sedan": "sedan.yaml", "suv": "suv.yaml", "sedan-manual": "sedan_manual.yaml"}
 #: The columns ``--out`` writes first (SI units), then every other signal.
 COLUMNS = ("t", "v_ref", "vehicle_speed", "engine_speed", "gear", "fuel_rate", "throttle", "brake",
            "manifold_pressure")
@@ -136,20 +136,30 @@ def summarize(result, *, vehicle: str, scenario: str, trace: bool = True,
                    float(t[fast[0]]) if fast.size else None)
 
 
-def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path = "udds", *, dt: float | None = None,
+def simulate_vehicle(vehicle: str = "sedan", cycle: str | Path | None = None, *, dt: float | None = None,
                      method: str | None = None, output_dt: float = 0.1, params: dict | None = None,
                      parts: dict[str, str] | None = None, road: Table | None = None, progress=None,
                      energy: bool = False):
     """Run ``vehicle`` (a built-in name or a vehicle file), with ``parts`` swapped into its slots
-    (``{"tyre_left": "tyre_burckhardt"}``), over ``cycle`` (a shipped name or a CSV); returns
-    ``(model, result, summary)``. ``road`` replaces the vehicle's ``road_grade`` table
+    (``{"tyre_left": "tyre_burckhardt"}``), over ``cycle`` (a shipped name or a CSV; default UDDS);
+    returns ``(model, result, summary)``. A vehicle whose driver follows no cycle (no input
+    ``v_ref``: ``sedan-manual``'s launch driver) runs its own scenario for its file's ``t_end``
+    when ``cycle`` is None. ``road`` replaces the vehicle's ``road_grade`` table
     (:func:`road_profile`, :func:`constant_grade`); ``progress(share)`` as in ``Model.simulate``;
     ``energy`` integrates every element's ∫ P dt too (for :func:`powerbond.vehicles.ledger.ledger`)."""
-    trace = load_cycle(cycle)
     model = load_vehicle(vehicle_path(vehicle), parts)
+    tables = {"road_grade": road} if road is not None else None
+    if "v_ref" not in model.graph.inputs:
+        if cycle is not None:
+            raise ModelError(Problem(f"'{vehicle}' has no driver that follows a cycle (no input 'v_ref'): drive it "
+                                     "with --pedals, or leave out --cycle to run its own driver", "--cycle"))
+        result = model.simulate(dt=dt, method=method, output_dt=output_dt, params=params, tables=tables,
+                                progress=progress, activity="energy" if energy else None)
+        return model, result, summarize(result, vehicle=vehicle, scenario="its own driver", trace=False)
+    trace = load_cycle("udds" if cycle is None else cycle)
     result = model.simulate(float(trace.duration), dt=dt, method=method, output_dt=output_dt, params=params,
-                            inputs=cycle_inputs(trace), tables={"road_grade": road} if road is not None else None,
-                            progress=progress, activity="energy" if energy else None)
+                            inputs=cycle_inputs(trace), tables=tables, progress=progress,
+                            activity="energy" if energy else None)
     return model, result, summarize(result, vehicle=vehicle, scenario=trace.name)
 
 
