@@ -1,8 +1,10 @@
 # The fuel delivery system of seed 000 ch. 2 (docs/fuel-system.md): tank, pump, supply pipe,
 # pulsation damper, a rail of four segments with four sequential injectors, the diaphragm pressure
-# regulator and the return pipe, each a submodel in examples/fuel/. Pressures are gauge [Pa], flows
-# volume flows [m^3/s]. The scenario: the pump starts at t = 0 into an empty-pressure system with
-# the engine at idle, then a tip-in at t = 1 s (MAP, engine speed and MAF as inputs).
+# regulator and the return pipe, each a submodel of the part library's src/powerbond/vehicles/parts/fuel/.
+# The same graph with the engine's signals as inputs is the part parts/fuel_delivery.yaml (the engine
+# with its fuel system: parts/engine_fuel.yaml). Pressures are gauge [Pa], flows volume flows [m^3/s].
+# The scenario: the pump starts at t = 0 into an empty-pressure system with the engine at idle, then
+# a tip-in at t = 1 s (MAP, engine speed and MAF as inputs).
 name: fuel_system
 description: >
   Port-injected 2.0 L four-cylinder fuel delivery with a returning, manifold-referenced pressure
@@ -28,20 +30,20 @@ signals:
   return_flow: regulator.outflow.f                  # fuel back to the tank through the regulator [m^3/s]
   injected: inj1.valve.f + inj2.valve.f + inj3.valve.f + inj4.valve.f   # fuel to the engine [m^3/s]
 submodels:
-  tank:      {file: fuel/tank.yaml}
-  pump:      {file: fuel/pump.yaml}
-  supply:    {file: fuel/pipe.yaml, parameters: {l: 4.0, D: 0.008}}
-  damper:    {file: fuel/damper.yaml}
-  rail1:     {file: fuel/rail_segment.yaml}
-  rail2:     {file: fuel/rail_segment.yaml}
-  rail3:     {file: fuel/rail_segment.yaml}
-  rail4:     {file: fuel/rail_segment.yaml}
-  inj1:      {file: fuel/injector.yaml, parameters: {theta_B: 180}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
-  inj2:      {file: fuel/injector.yaml, parameters: {theta_B: 720}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
-  inj3:      {file: fuel/injector.yaml, parameters: {theta_B: 360}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
-  inj4:      {file: fuel/injector.yaml, parameters: {theta_B: 540}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
-  regulator: {file: fuel/regulator.yaml, parameters: {P_ref_0: MAP_0 - p_atm}, signals: {reference: p_man}}
-  back:      {file: fuel/pipe.yaml, parameters: {l: 4.0, D: 0.006}}
+  tank:      {file: ../src/powerbond/vehicles/parts/fuel/tank.yaml}
+  pump:      {file: ../src/powerbond/vehicles/parts/fuel/pump.yaml}
+  supply:    {file: ../src/powerbond/vehicles/parts/fuel/pipe.yaml, parameters: {l: 4.0, D: 0.008}}
+  damper:    {file: ../src/powerbond/vehicles/parts/fuel/damper.yaml}
+  rail1:     {file: ../src/powerbond/vehicles/parts/fuel/rail_segment.yaml}
+  rail2:     {file: ../src/powerbond/vehicles/parts/fuel/rail_segment.yaml}
+  rail3:     {file: ../src/powerbond/vehicles/parts/fuel/rail_segment.yaml}
+  rail4:     {file: ../src/powerbond/vehicles/parts/fuel/rail_segment.yaml}
+  inj1:      {file: ../src/powerbond/vehicles/parts/fuel/injector.yaml, parameters: {theta_B: 180}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
+  inj2:      {file: ../src/powerbond/vehicles/parts/fuel/injector.yaml, parameters: {theta_B: 720}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
+  inj3:      {file: ../src/powerbond/vehicles/parts/fuel/injector.yaml, parameters: {theta_B: 360}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
+  inj4:      {file: ../src/powerbond/vehicles/parts/fuel/injector.yaml, parameters: {theta_B: 540}, signals: {crank: crank, theta_on: theta_on, manifold: p_man}}
+  regulator: {file: ../src/powerbond/vehicles/parts/fuel/regulator.yaml, parameters: {P_ref_0: MAP_0 - p_atm}, signals: {reference: p_man}}
+  back:      {file: ../src/powerbond/vehicles/parts/fuel/pipe.yaml, parameters: {l: 4.0, D: 0.006}}
 bonds:
   - [tank.outlet, pump.inlet]
   - [pump.outlet, supply.inlet]

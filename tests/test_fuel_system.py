@@ -13,7 +13,7 @@ import powerbond
 from powerbond.modelfile import load_graph
 
 EXAMPLES = Path(__file__).parent.parent / "examples"
-PARTS = EXAMPLES / "fuel"
+PARTS = Path(powerbond.__file__).parent / "vehicles" / "parts" / "fuel"
 RHO, MU = 745.0, 4.5e-4
 
 

@@ -26,12 +26,13 @@ def vehicle():
 @click.option("--plot", type=click.Path(dir_okay=False), help="Plot speeds, engine speed, gear, pedals to FILE.png.")
 @click.option("--summary", "summary_path", type=click.Path(dir_okay=False), help="Write the summary as JSON.")
 @click.option("--dt", type=float, help="Fixed step [s] (default: the vehicle file's).")
+@click.option("--method", help="rk4 or euler-si (default: the vehicle file's).")
 @click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART",
               help="Put a library part (or a file) in a slot, e.g. tyre_left=tyre_burckhardt. Repeatable.")
 @click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
 @click.option("--grade", type=float, help="A constant grade instead (rise/run, 0.05 = 5 %).")
 @guarded
-def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, part_specs, road, grade):
+def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, method, part_specs, road, grade):
     """Run a vehicle over a drive cycle (or on pedal profiles); print distance, fuel, L/100 km, mpg,
     speed error or top speed, shifts."""
     from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, simulate_pedals, simulate_vehicle
@@ -44,7 +45,7 @@ def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, p
     run = simulate_pedals if pedals else simulate_vehicle
     bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario or 'its cycle'}")
     try:
-        loaded, result, summary = run(vehicle_name, scenario, dt=dt, parts=_parts(part_specs),
+        loaded, result, summary = run(vehicle_name, scenario, dt=dt, method=method, parts=_parts(part_specs),
                                       road=_road(road, grade), progress=bar)
     except SimulationError as error:
         if out and error.partial is not None:
@@ -95,11 +96,14 @@ def _road(road, grade):
 @click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART", help="Put a part in a slot. Repeatable.")
 @click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
 @click.option("--grade", type=float, help="A constant grade (rise/run).")
+@click.option("--method", default="rk4", show_default=True, help="rk4 or euler-si.")
+@click.option("--dt", type=float, default=0.005, show_default=True,
+              help="Fixed step [s] (sedan-complete's fuel system: 1e-4).")
 @click.option("--out", type=click.Path(dir_okay=False), help="Write the ledger's entries as CSV.")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Draw it as a Sankey picture (PNG).")
 @guarded
-def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, out, plot):
-    """Where the fuel energy of a run went, per part and element; RK4 at 5 ms."""
+def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, method, dt, out, plot):
+    """Where the fuel energy of a run went, per part and element (RK4 at 5 ms by default)."""
     from powerbond.vehicles.ledger import ledger, sankey
     from powerbond.vehicles.run import simulate_pedals, simulate_vehicle
 
@@ -109,7 +113,7 @@ def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, out, pl
     run = simulate_pedals if pedals else simulate_vehicle
     bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario or 'its cycle'}")
     try:
-        loaded, result, summary = run(vehicle_name, scenario, method="rk4", dt=0.005, energy=True,
+        loaded, result, summary = run(vehicle_name, scenario, method=method, dt=dt, energy=True,
                                       parts=_parts(part_specs), road=_road(road, grade), progress=bar)
     except SimulationError as error:
         raise ModelError(f"no ledger: the run failed ({error}); a ledger needs a complete run") from None

@@ -3,7 +3,9 @@
 #   combustion  T_i = eta_i Q_LHV m_f / w,  m_f = m_cyl / AFR,  eta_i = 0.558 (1 - 2.092 w^-0.36) - 0.015
 #   crankshaft  J_e dw/dt = T_i - T_f - T_load,  T_f = V_d/(4 pi) (0.456 w^2 + 143.24 w + 9.7e4)
 #               (FMEP [Pa], pumping and rubbing friction and accessories, seed eq. 3-9)
-# Signal input: manifold_temperature [K].
+# Signal inputs: manifold_temperature [K]; fuel_supply [kg/s], the fuel the cylinders take in and burn
+# (default m_cyl / AFR, a stoichiometric charge; engine_fuel.yaml gives it the injected fuel through
+# the port-wall film).
 name: cylinders
 parameters:
   V_d: 0.001998     # displacement [m^3]
@@ -18,7 +20,8 @@ signals:
   manifold_temperature: 310
   w: crank.f                                        # engine speed [rad/s]
   air_rate: filling_valves.f                        # [kg/s]
-  fuel_rate: filling_valves.f/AFR                   # [kg/s]
+  fuel_supply: filling_valves.f/AFR                 # [kg/s]
+  fuel_rate: fuel_supply                            # the fuel burned [kg/s]
   fuel_used: {der: fuel_rate}                       # [kg]
   eta_i: 0.558*(1 - 2.092*max(w, w_min)**-0.36) - 0.015
 elements:
