@@ -7,6 +7,7 @@ dissipated Tc·w10·t_lock/2. Locked, both turn at one speed and the clutch hold
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -197,3 +198,9 @@ def test_a_capacity_dropped_by_an_event_lets_go_at_once(method):
     assert (1.0, "brake.unlock_forward") in [(round(t, 9), name) for t, name in result.events]
     t = np.asarray(result.t)
     assert np.allclose(np.asarray(result["flywheel.f"]), 2.5 * np.maximum(t - 1.0, 0.0), atol=1e-6)
+
+
+def test_the_equations_text_names_the_friction_events_rules():
+    text = powerbond.load(Path(__file__).parent.parent / "examples" / "clutch.yaml").equations_text()
+    assert "event clutch.lock when" in text and "rises from 0 or through it" in text
+    assert "or is above 0 after another event" in text
