@@ -23,7 +23,8 @@ from .cycles import Cycle, load_cycle
 from .slots import load_vehicle
 
 #: Built-in vehicles: name → model file in this package.
-VEHICLES = {"sedan": "sedan.yaml", "suv": "suv.yaml", "sedan-manual": "sedan_manual.yaml"}
+VEHICLES = {"sedan": "sedan.yaml", "suv": "suv.yaml", "sedan-manual": "sedan_manual.yaml",
+            "sedan-complete": "sedan_complete.yaml", "sedan-proper": "sedan_proper.yaml"}
 #: The columns ``--out`` writes first (SI units), then every other signal.
 COLUMNS = ("t", "v_ref", "vehicle_speed", "engine_speed", "gear", "fuel_rate", "throttle", "brake",
            "manifold_pressure")

@@ -56,6 +56,8 @@ def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None, *, open
     tree = yaml.safe_load(path.read_text(encoding="utf-8"))
     if not isinstance(tree, dict):
         raise ModelError(Problem("a vehicle file is a model file (a mapping of sections)", str(path)))
+    if not tree.get("submodels") and "driver.throttle" in (tree.get("signals") or {}):
+        return _flat_text(tree, path, parts, open_loop=open_loop)
     problems = slot_problems(tree, str(path))
     for slot, part in (parts or {}).items():
         if slot not in SLOTS:
@@ -68,6 +70,24 @@ def vehicle_text(path: Path, parts: dict[str, str | Path] | None = None, *, open
         tree["submodels"]["driver"] = {"file": str(part_file("driver_pedals"))}
     changed = parts or open_loop
     return yaml.safe_dump(tree, sort_keys=False) if changed else path.read_text(encoding="utf-8")
+
+
+def _flat_text(tree: dict, path: Path, parts, *, open_loop: bool) -> str:
+    """A reduced vehicle (a flat model file, its driver's signals ``driver.throttle`` and
+    ``driver.brake`` among its own): no slots to swap; open loop, those two signals follow the
+    pedal profiles (the inputs ``driver.throttle_profile``, … of the driver_pedals part)."""
+    if parts:
+        raise ModelError(Problem("a reduced vehicle is one flat model: it has no slots to put parts in", "--part"),
+                         source=str(path))
+    if not open_loop:
+        return path.read_text(encoding="utf-8")
+    pedals = yaml.safe_load(part_file("driver_pedals").read_text(encoding="utf-8"))
+    tree.setdefault("inputs", {}).update({f"driver.{name}": data for name, data in pedals["inputs"].items()})
+    for name, expr in pedals["signals"].items():
+        for source in pedals["inputs"]:
+            expr = expr.replace(source, f"driver.{source}")
+        tree["signals"][f"driver.{name}"] = expr
+    return yaml.safe_dump(tree, sort_keys=False)
 
 
 def _swapped(instance: dict, path: Path) -> dict:

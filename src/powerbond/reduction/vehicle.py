@@ -1,0 +1,176 @@
+"""Seed 000 ch. 3's experiment on a vehicle: MORA on the complete car under a pedal profile, the
+reduced car compared with it output by output and shift by shift, and the reduced car as a vehicle.
+
+The ranking comes from an open-loop run (the pedals: :mod:`powerbond.vehicles.scenarios`); the
+driver has no energy elements, so the same removal applies to the closed-loop vehicle whose driver
+follows cycles: :func:`proper_vehicle_text` writes it as a flat model file that
+``powerbond vehicle simulate --vehicle FILE`` runs over cycles and on pedals (docs/reduction.md,
+"The complete vehicle").
+
+A reduction *changes a shift* when the reduced car's gearbox events differ from the complete car's
+in number or by more than ``shift_tolerance`` seconds (the seed: "any further removal changed
+gear-shift times").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from powerbond.equations import derive_equations
+from powerbond.errors import ModelError
+from powerbond.modelfile import loads_graph
+from powerbond.modelfile.writer import dumps_graph
+from powerbond.simulation.activity import rank
+from powerbond.simulation.model import Model
+from powerbond.vehicles.run import vehicle_path
+from powerbond.vehicles.scenarios import load_pedals
+from powerbond.vehicles.slots import load_vehicle, vehicle_text
+
+from .compare import Agreement, agreement, operation_count
+from .eliminate import remove_elements
+from .mora import breaking_removal, reduce_model
+
+#: The outputs seed 000 compares: manifold pressure, crank speed, vehicle speed.
+OUTPUTS = ("manifold_pressure", "engine_speed", "vehicle_speed")
+SHIFT_EVENTS = ("gearbox.upshift", "gearbox.downshift")
+_INJECTORS = "the injector needle valves meter the fuel packets (seed 000: kept for physical meaning)"
+_FILLING = "manifold and cylinder filling with the throttle body set the manifold pressure (seed 000)"
+_STRUCTURE = "structural: removing it leaves a junction or an inertia without a causal partner (no state equations)"
+#: The sedan's pinned elements and why (docs/reduction.md, "The complete vehicle").
+PINNED = {
+    **{f"engine.fuel.inj{k}.valve": _INJECTORS for k in range(1, 5)},
+    "engine.fuel.damper.spring": "the pulsation damper's spring sets the rail pressure (seed 000)",
+    "engine.manifold.air": _FILLING, "engine.core.filling_valves": _FILLING, "engine.throttle_body.plate": _FILLING,
+    "wheel_left.brakes": "profile 3 never brakes; a car that follows cycles must",
+    "wheel_right.brakes": "profile 3 never brakes; a car that follows cycles must",
+    "tyre_left.sliding": "the tyre's slip law: without it the tread spring winds up as the wheel rolls",
+    "tyre_right.sliding": "the tyre's slip law: without it the tread spring winds up as the wheel rolls",
+    "engine.fuel.pump.leakage": _STRUCTURE, "engine.fuel.regulator.valve": _STRUCTURE,
+    "final_drive.shaft_left": _STRUCTURE, "final_drive.shaft_right": _STRUCTURE + " (kept with its twin)",
+    "wheel_left.inertia": _STRUCTURE, "wheel_right.inertia": _STRUCTURE,
+    "body.body_mass": "the struts' springs, which the tyres' normal loads read, would be left in an algebraic loop "
+                      "with rolling resistance that has no solution at rest",
+    "body.pitch_inertia": "as body.body_mass",
+    "engine.fuel.regulator.spring": "the regulator's spring k_R sets the rail pressure: without it the injectors deliver "
+                                    "8 % more fuel over HWFET (seed 000 ch. 2, docs/fuel-system.md)",
+    "engine.fuel.regulator.damping": "the regulator's damping B_R: without it the rail rings (seed 000 ch. 2; "
+                                     "docs/fuel-system.md) and the regulated pressure drifts (303 → 369 kPa)",
+    "engine.fuel.regulator.seat": "the regulator's seat closes the return: without it the rail pressure falls to 77 kPa "
+                                  "and the engine runs lean (every shift moves by seconds)",
+    "converter.turbine_inertia": "without it (and the gearbox's output inertia) the converter's turbine speed is the "
+                                 "root of a nonlinear loop, solved by Newton in every step: slower than the complete car",
+    "gearbox.output_inertia": "as converter.turbine_inertia",
+    "converter.clutch": "the lock-up clutch: engaged it passes the whole torque at zero slip, so its activity is small, "
+                        "but it sets the engine speed in 3rd and 4th",
+}
+
+
+@dataclass
+class Candidate:
+    """One reduced car under the profile."""
+
+    keep: float
+    retained: float
+    removed: tuple[str, ...]
+    structural: tuple[str, ...]            # kept because removing them breaks the equations
+    model: Model
+    result: object
+    agreements: list[Agreement] = field(default_factory=list)
+    shifts: tuple[float, ...] = ()
+    shift_change: float | None = None      # largest change of a shift time [s]; inf: a shift lost or added
+
+    @property
+    def changes_shifts(self) -> bool:
+        return self.shift_change is not None
+
+
+@dataclass
+class VehicleReduction:
+    vehicle: str
+    profile: str
+    pinned: tuple[str, ...]
+    protected: tuple[str, ...]
+    complete: Model
+    complete_result: object
+    activity: object
+    shifts: tuple[float, ...]
+    candidates: list[Candidate]
+
+    def candidate(self, keep: float) -> Candidate:
+        return next(c for c in self.candidates if c.keep == keep)
+
+
+def shift_times(result) -> tuple[float, ...]:
+    return tuple(t for t, name in result.events if name in SHIFT_EVENTS)
+
+
+def shift_change(complete: tuple[float, ...], reduced: tuple[float, ...], *, tolerance: float) -> float | None:
+    """The largest change of a shift time beyond ``tolerance`` [s], ``inf`` when the shifts differ in
+    number, ``None`` when every shift stays within the tolerance."""
+    if len(complete) != len(reduced):
+        return float("inf")
+    worst = max((abs(a - b) for a, b in zip(complete, reduced)), default=0.0)
+    return worst if worst > tolerance else None
+
+
+def reduce_vehicle(vehicle: str = "sedan-complete", profile: str | Path = "profile3", *, keeps=(0.99, 0.98, 0.97),
+                   pinned=tuple(PINNED), method: str = "euler-si", dt: float = 1e-5, output_dt: float = 0.01,
+                   shift_tolerance: float = 0.05) -> VehicleReduction:
+    """MORA on ``vehicle`` driven open loop by ``profile``: rank, reduce at every threshold of
+    ``keeps`` (``pinned`` never removed), run each reduced car on the same profile and compare."""
+    pedals = load_pedals(profile)
+    complete = load_vehicle(vehicle_path(vehicle), open_loop=True)
+    settings = dict(method=method, dt=dt, output_dt=output_dt, inputs=pedals.inputs())
+    complete_result = complete.simulate(pedals.duration, activity="elements", **settings)
+    activity = rank(complete, complete_result)
+    shifts = shift_times(complete_result)
+    candidates, protected = [], ()
+    for keep in keeps:
+        reduction, structural = _derivable(complete, activity, keep=keep, pinned=list(pinned))
+        protected = reduction.protected
+        reduced = Model(reduction.graph, settings=complete.settings)
+        result = reduced.simulate(pedals.duration, **settings)
+        candidate = Candidate(keep, reduction.retained, reduction.removed, tuple(structural), reduced, result,
+                              [agreement(name, complete_result[name], result[name]) for name in OUTPUTS],
+                              shift_times(result))
+        candidate.shift_change = shift_change(shifts, candidate.shifts, tolerance=shift_tolerance)
+        candidates.append(candidate)
+    return VehicleReduction(vehicle, pedals.name, tuple(pinned), protected, complete, complete_result, activity,
+                            shifts, candidates)
+
+
+def _derivable(model, activity, *, keep: float, pinned: list[str]):
+    """MORA at ``keep``, keeping each element whose removal leaves no state equations (found by
+    :func:`~powerbond.reduction.mora.breaking_removal`, one at a time): (reduction, those kept)."""
+    structural = []
+    while True:
+        reduction = reduce_model(model, activity, keep=keep, pinned=pinned + structural)
+        try:
+            derive_equations(reduction.graph)
+            return reduction, structural
+        except ModelError:
+            culprit = breaking_removal(model.graph, reduction.removed)
+        if culprit is None:
+            raise ModelError(f"the model reduced at {keep:g} has no state equations, and no single removal is to blame")
+        structural.append(culprit)
+
+
+def proper_vehicle_text(vehicle: str, removed, *, name: str, description: str) -> str:
+    """The closed-loop ``vehicle`` (its driver follows cycles) with the elements ``removed``, as a
+    flat model file: the proper vehicle."""
+    path = vehicle_path(vehicle)
+    graph, settings = loads_graph(vehicle_text(path), base_dir=path.parent, source=str(path))
+    reduced = remove_elements(graph, list(removed), name=name)
+    reduced.description = description
+    header = (f"{description}\nWritten by powerbond.reduction.vehicle.proper_vehicle_text (examples/vehicle_reduction.py); "
+              "removal rules: docs/conventions.md §7.")
+    return dumps_graph(reduced, settings, header=header)
+
+
+def operations(model: Model) -> int:
+    return operation_count(model.equations().program)
+
+
+__all__ = ["OUTPUTS", "PINNED", "Candidate", "VehicleReduction", "operations", "proper_vehicle_text", "reduce_vehicle",
+           "shift_change", "shift_times"]
