@@ -67,9 +67,10 @@ def main() -> int:
     change = [("—" if a is None or b is None else f"{b / a - 1:+.0%}") for a, b in zip(full_times, proper_times)]
     lines.append(f"| change | {rows[1][1] / rows[0][1] - 1:+.0%} | {rows[1][2] / rows[0][2] - 1:+.0%} | "
                  f"{rows[1][3] / rows[0][3] - 1:+.0%} | " + " | ".join(change) + " |")
-    own = full_times[0], proper_times[3]
+    own = full_times[0], proper_times[2]
     table = "\n".join(lines)
-    summary = (f"Each car at the step it needs (the complete car's fuel rail at 10 µs, the proper car at 20 ms) "
+    summary = (f"Each car at the step it needs (the complete car's fuel rail at 10 µs, the proper car at 1 ms, where "
+               f"its outputs agree with its 10 µs run to NRMSE 1e-3) "
                f"on profile 3: {own[0]:.2f} s → {own[1]:.2f} s ({own[1] / own[0] - 1:+.1%}; seed 000: 142 s → 12 s, −92 %).")
     print(table)
     print(summary)
