@@ -83,8 +83,8 @@ def main() -> int:
                 f"−86 % operations and −92 % simulation time for its reduction of 65 elements to 22.\n\n{table}\n\n"
                 f"{summary}\n\nBoth cars spend most of their time at the sequential injectors' events (about 185 a "
                 f"second, each located by regula falsi): the seed keeps the injector valves for physical meaning, and "
-                f"with them neither car comes near FASTSim's 8 ms for UDDS (the plain `sedan`, mean-value fuelling, "
-                f"takes 0.27 s: docs/benchmarks-vehicle.md). The reduction itself is docs/reduction.md, \"The complete "
+                f"with them neither car comes near FASTSim's 8–14 ms for UDDS (the plain `sedan`, mean-value fuelling, "
+                f"takes 0.59 s: docs/benchmarks-vehicle.md). The reduction itself is docs/reduction.md, \"The complete "
                 f"vehicle\".\n")
         (REPO / "docs" / "benchmarks-vehicle-reduction.md").write_text(text, encoding="utf-8")
         print("wrote docs/benchmarks-vehicle-reduction.md", file=sys.stderr)

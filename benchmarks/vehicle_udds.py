@@ -315,7 +315,7 @@ def main(argv=None) -> int:
             f"{platform.machine()}, {os.cpu_count()} CPUs), in one run of {wall_total:.0f} s.\n\n"
             "**What each side simulates.** powerbond's built-in sedan (`src/powerbond/vehicles/sedan.yaml`: "
             "2.0 L mean-value engine with its intake manifold, torque converter, four-speed automatic with a "
-            "shift schedule, final drive and half shafts, wheels with brakes and slip tyres, body with road load) "
+            "shift schedule, final drive and half shafts, wheels with brakes and slip tyres, a body that heaves and pitches on its struts, with road load) "
             "integrates the forward dynamics: a PI driver with feed-forward works throttle and brake to follow "
             f"the EPA UDDS trace ({duration:g} s), so engine speed, gear shifts and the speed error come out of "
             f"the solution. {fastsim_name} is backward and quasi-static: it takes the trace's speed as achieved "
