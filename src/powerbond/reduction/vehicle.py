@@ -36,6 +36,11 @@ OUTPUTS = ("manifold_pressure", "engine_speed", "vehicle_speed")
 SHIFT_EVENTS = ("gearbox.upshift", "gearbox.downshift")
 _INJECTORS = "the injector needle valves meter the fuel packets (seed 000: kept for physical meaning)"
 _FILLING = "manifold and cylinder filling with the throttle body set the manifold pressure (seed 000)"
+_REGULATOR = ("the regulator as a spring-damper on its seat: each alone hardly matters (rail within 1 %), but MORA "
+              "removes them with the regulator's mass, and then nothing sets the valve's lift: the rail falls to 77 kPa, "
+              "the engine runs lean and every shift moves by seconds")
+_SLIP = ("the tyre's slip law: without it the tread spring winds up to the friction peak and never relaxes "
+         "(a shift moves by 0.08 s)")
 _STRUCTURE = "structural: removing it leaves a junction or an inertia without a causal partner (no state equations)"
 #: The sedan's pinned elements and why (docs/reduction.md, "The complete vehicle").
 PINNED = {
@@ -44,25 +49,21 @@ PINNED = {
     "engine.manifold.air": _FILLING, "engine.core.filling_valves": _FILLING, "engine.throttle_body.plate": _FILLING,
     "wheel_left.brakes": "profile 3 never brakes; a car that follows cycles must",
     "wheel_right.brakes": "profile 3 never brakes; a car that follows cycles must",
-    "tyre_left.sliding": "the tyre's slip law: without it the tread spring winds up as the wheel rolls",
-    "tyre_right.sliding": "the tyre's slip law: without it the tread spring winds up as the wheel rolls",
+    "tyre_left.sliding": _SLIP, "tyre_right.sliding": _SLIP,
     "engine.fuel.pump.leakage": _STRUCTURE, "engine.fuel.regulator.valve": _STRUCTURE,
     "final_drive.shaft_left": _STRUCTURE, "final_drive.shaft_right": _STRUCTURE + " (kept with its twin)",
     "wheel_left.inertia": _STRUCTURE, "wheel_right.inertia": _STRUCTURE,
-    "body.body_mass": "the struts' springs, which the tyres' normal loads read, would be left in an algebraic loop "
-                      "with rolling resistance that has no solution at rest",
+    "body.body_mass": "without it and the pitch inertia the struts' springs, which the tyres' normal loads read, are "
+                      "set by an algebraic loop with the tyre forces: the car runs 69 % off (NRMSE of its speed)",
     "body.pitch_inertia": "as body.body_mass",
-    "engine.fuel.regulator.spring": "the regulator's spring k_R sets the rail pressure: without it the injectors deliver "
-                                    "8 % more fuel over HWFET (seed 000 ch. 2, docs/fuel-system.md)",
-    "engine.fuel.regulator.damping": "the regulator's damping B_R: without it the rail rings (seed 000 ch. 2; "
-                                     "docs/fuel-system.md) and the regulated pressure drifts (303 → 369 kPa)",
-    "engine.fuel.regulator.seat": "the regulator's seat closes the return: without it the rail pressure falls to 77 kPa "
-                                  "and the engine runs lean (every shift moves by seconds)",
-    "converter.turbine_inertia": "without it (and the gearbox's output inertia) the converter's turbine speed is the "
-                                 "root of a nonlinear loop, solved by Newton in every step: slower than the complete car",
+    "engine.fuel.regulator.spring": _REGULATOR, "engine.fuel.regulator.damping": _REGULATOR,
+    "engine.fuel.regulator.seat": _REGULATOR,
+    "converter.turbine_inertia": "without it and the gearbox's output inertia the turbine's speed is the root of a "
+                                 "nonlinear loop through the converter and the gears: Newton fails on profile 3 (and "
+                                 "ran slower than the complete car where it converged)",
     "gearbox.output_inertia": "as converter.turbine_inertia",
-    "converter.clutch": "the lock-up clutch: engaged it passes the whole torque at zero slip, so its activity is small, "
-                        "but it sets the engine speed in 3rd and 4th",
+    "converter.clutch": "the lock-up clutch: engaged it passes the whole torque at zero slip, so its activity is small "
+                        "(0.0002), but it sets the engine speed in 3rd and 4th (3.5 % NRMSE without it)",
 }
 
 
