@@ -76,3 +76,14 @@ def test_a_reduced_vehicle_has_no_slots():
         load_vehicle(vehicle_path("sedan-proper"), {"tyre_left": "tyre_burckhardt"})
     outcome = CliRunner().invoke(main, ["check", str(vehicle_path("sedan-complete"))])
     assert outcome.exit_code == 0, outcome.output
+
+
+def test_the_proper_sedan_on_pedals_is_the_experiments_reduced_car(experiment):
+    """Open loop, the flat vehicle's driver signals follow the pedal profiles: the same car as the
+    reduction of the open-loop complete car."""
+    from powerbond.vehicles.run import simulate_pedals
+
+    _, result, _ = simulate_pedals("sedan-proper", "profile3", method="euler-si", dt=1e-3, output_dt=0.01)
+    reduced = experiment.candidate(0.98).result
+    for name in ("vehicle_speed", "engine_speed", "manifold_pressure"):
+        assert np.allclose(np.asarray(result[name]), np.asarray(reduced[name]), rtol=1e-6, atol=1e-6 * np.ptp(reduced[name]))

@@ -81,12 +81,13 @@ def _flat_text(tree: dict, path: Path, parts, *, open_loop: bool) -> str:
                          source=str(path))
     if not open_loop:
         return path.read_text(encoding="utf-8")
+    from powerbond.expr import parse, substitute_names
+
     pedals = yaml.safe_load(part_file("driver_pedals").read_text(encoding="utf-8"))
     tree.setdefault("inputs", {}).update({f"driver.{name}": data for name, data in pedals["inputs"].items()})
+    renamed = {name: f"driver.{name}" for name in pedals["inputs"]}
     for name, expr in pedals["signals"].items():
-        for source in pedals["inputs"]:
-            expr = expr.replace(source, f"driver.{source}")
-        tree["signals"][f"driver.{name}"] = expr
+        tree["signals"][f"driver.{name}"] = str(substitute_names(parse(str(expr)), renamed))
     return yaml.safe_dump(tree, sort_keys=False)
 
 
