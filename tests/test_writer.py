@@ -9,7 +9,9 @@ import powerbond
 from powerbond.modelfile import load_graph, loads_graph
 from powerbond.modelfile.writer import dumps_graph
 
-EXAMPLES = sorted((Path(__file__).parent.parent / "examples").glob("*.yaml"))
+ROOT = Path(__file__).parent.parent
+#: the examples, and the vehicle parts (drivers have no elements and no bonds)
+EXAMPLES = sorted((ROOT / "examples").glob("*.yaml")) + sorted((ROOT / "src/powerbond/vehicles/parts").glob("*.yaml"))
 
 
 def content(graph):

@@ -47,11 +47,11 @@ def dumps_graph(graph: BondGraph, settings: SimulationSettings | None = None, *,
     if graph.discrete:
         lines.append("discrete:")
         lines += [f"  {_key(name)}: {_expr(variable.initial)}" for name, variable in graph.discrete.items()]
-    lines.append("elements:")
+    lines.append("elements:" if graph.elements else "elements: {}")
     for name, element in graph.elements.items():
         laws = "".join(f", {law}: {_expr(expr)}" for law, expr in element.laws.items())
         lines.append(f"  {_key(name)}: {{type: {_text(element.kind.value)}{laws}}}")
-    lines.append("bonds:")
+    lines.append("bonds:" if graph.bonds else "bonds: []")
     lines += [f"  - [{_key(bond.tail)}, {_key(bond.head)}]" for bond in graph.bonds]
     if graph.ports:
         lines.append("ports:")
