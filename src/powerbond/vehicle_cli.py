@@ -35,25 +35,17 @@ def vehicle():
 def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, method, part_specs, road, grade):
     """Run a vehicle over a drive cycle (or on pedal profiles); print distance, fuel, L/100 km, mpg,
     speed error or top speed, shifts."""
-    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE, simulate_pedals, simulate_vehicle
+    from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE
 
     if out and not out.lower().endswith((".csv", ".parquet")):
         raise ModelError(f"--out {out}: use a .csv or .parquet file")
-    if cycle and pedals:
-        raise ModelError("--cycle and --pedals: give one of them (a driver follows a cycle; pedals drive open loop)")
-    scenario = pedals or cycle
-    run = simulate_pedals if pedals else simulate_vehicle
-    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario or 'its cycle'}")
     try:
-        loaded, result, summary = run(vehicle_name, scenario, dt=dt, method=method, parts=_parts(part_specs),
-                                      road=_road(road, grade), progress=bar)
+        loaded, result, summary = _run(vehicle_name, cycle, pedals, part_specs, road, grade, dt=dt, method=method)
     except SimulationError as error:
         if out and error.partial is not None:
             error.partial.write(out, first=COLUMNS)
             raise SimulationError(f"{error} (what was computed is in {out})") from None
         raise
-    finally:
-        bar.close()
     if out:
         result.write(out, first=COLUMNS)
     if plot:
@@ -69,6 +61,22 @@ def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, m
     if not summary.followed:
         fail(f"{loaded.name} does not follow {summary.cycle}: {summary.max_speed_error_mps:.3f} m/s off at "
              f"t = {summary.max_speed_error_at_s:g} s (the EPA allows {TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
+
+
+def _run(vehicle_name, cycle, pedals, part_specs, road, grade, *, dt, method, energy=False):
+    """The vehicle over its cycle or on its pedals (one of them), with the progress bar:
+    ``(model, result, summary)``."""
+    from powerbond.vehicles.run import simulate_pedals, simulate_vehicle
+
+    if cycle and pedals:
+        raise ModelError("--cycle and --pedals: give one of them (a driver follows a cycle; pedals drive open loop)")
+    run = simulate_pedals if pedals else simulate_vehicle
+    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {pedals or cycle or 'its cycle'}")
+    try:
+        return run(vehicle_name, pedals or cycle, dt=dt, method=method, energy=energy, parts=_parts(part_specs),
+                   road=_road(road, grade), progress=bar)
+    finally:
+        bar.close()
 
 
 def _parts(specs) -> dict[str, str]:
@@ -105,20 +113,12 @@ def _road(road, grade):
 def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, method, dt, out, plot):
     """Where the fuel energy of a run went, per part and element (RK4 at 5 ms by default)."""
     from powerbond.vehicles.ledger import ledger, sankey
-    from powerbond.vehicles.run import simulate_pedals, simulate_vehicle
 
-    if cycle and pedals:
-        raise ModelError("--cycle and --pedals: give one of them")
-    scenario = pedals or cycle
-    run = simulate_pedals if pedals else simulate_vehicle
-    bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {scenario or 'its cycle'}")
     try:
-        loaded, result, summary = run(vehicle_name, scenario, method=method, dt=dt, energy=True,
-                                      parts=_parts(part_specs), road=_road(road, grade), progress=bar)
+        loaded, result, summary = _run(vehicle_name, cycle, pedals, part_specs, road, grade, dt=dt, method=method,
+                                       energy=True)
     except SimulationError as error:
         raise ModelError(f"no ledger: the run failed ({error}); a ledger needs a complete run") from None
-    finally:
-        bar.close()
     book = ledger(loaded, result)
     click.echo(f"{loaded.name} over {summary.cycle}: energy ledger")
     click.echo(book.text())

@@ -63,18 +63,23 @@ class Cycle:
 
 def load_cycle(name_or_path: str | Path) -> Cycle:
     """A shipped cycle by name (``"UDDS"``, ``"wltc3b"``, …) or the cycle in the CSV file at a path."""
-    if isinstance(name_or_path, str) and name_or_path.strip().lower() in CYCLES:
+    text, name, shown = shipped_or_file(name_or_path, shipped=CYCLES, folder="cycles", what="drive cycle",
+                                       plural="cycles")
+    return _parse(text, name=name, shown=shown)
+
+
+def shipped_or_file(name_or_path: str | Path, *, shipped, folder: str, what: str, plural: str) -> tuple[str, str, str]:
+    """``(text, name, shown)`` of a CSV shipped in ``powerbond/data/FOLDER`` (a name of ``shipped``,
+    without case) or of the file at a path; a bare unknown name is a ModelError listing ``shipped``."""
+    if isinstance(name_or_path, str) and name_or_path.strip().lower() in shipped:
         name = name_or_path.strip().lower()
-        shown = f"drive cycle '{name}' (powerbond/data/cycles/{name}.csv)"
-        text = (resources.files("powerbond") / "data" / "cycles" / f"{name}.csv").read_text("utf-8-sig")
-        return _parse(text, name=name, shown=shown)
+        text = (resources.files("powerbond") / "data" / folder / f"{name}.csv").read_text("utf-8-sig")
+        return text, name, f"{what} '{name}' (powerbond/data/{folder}/{name}.csv)"
     path = Path(name_or_path)
     if not path.exists() and isinstance(name_or_path, str) and path.suffix == "" and len(path.parts) == 1:
-        raise ModelError(f"unknown drive cycle '{name_or_path}': the shipped cycles are {', '.join(CYCLES)}; "
+        raise ModelError(f"unknown {what} '{name_or_path}': the shipped {plural} are {', '.join(shipped)}; "
                          "or give the path of a CSV file")
-    shown = str(name_or_path)
-    text = read_text(path, shown=shown)
-    return _parse(text, name=path.stem, shown=shown)
+    return read_text(path, shown=str(name_or_path)), path.stem, str(name_or_path)
 
 
 def read_text(path: Path, *, shown: str) -> str:

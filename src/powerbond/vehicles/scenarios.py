@@ -14,7 +14,6 @@ Every value is checked against its range before a run: a value outside it is a
 from __future__ import annotations
 
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -22,7 +21,7 @@ import numpy as np
 from powerbond.errors import ModelError, Problem
 from powerbond.graph import Table
 
-from .cycles import TIME_NAMES, column_numbers, csv_rows, first_bad, read_text
+from .cycles import TIME_NAMES, column_numbers, csv_rows, first_bad, shipped_or_file
 
 PEDAL_PROFILES = ("step", "ramp", "profile3", "brake-stop", "panic-stop")  #: shipped profiles
 #: Pedal columns, their value when a file leaves them out, and the driver_pedals input they feed.
@@ -56,16 +55,9 @@ class PedalProfile:
 
 def load_pedals(name_or_path: str | Path) -> PedalProfile:
     """A shipped pedal profile by name or the profile in the CSV file at a path."""
-    if isinstance(name_or_path, str) and name_or_path.strip().lower() in PEDAL_PROFILES:
-        name = name_or_path.strip().lower()
-        shown = f"pedal profile '{name}' (powerbond/data/pedals/{name}.csv)"
-        text = (resources.files("powerbond") / "data" / "pedals" / f"{name}.csv").read_text("utf-8-sig")
-        return _parse(text, name=name, shown=shown)
-    path = Path(name_or_path)
-    if not path.exists() and isinstance(name_or_path, str) and path.suffix == "" and len(path.parts) == 1:
-        raise ModelError(f"unknown pedal profile '{name_or_path}': the shipped profiles are "
-                         f"{', '.join(PEDAL_PROFILES)}; or give the path of a CSV file")
-    return _parse(read_text(path, shown=str(name_or_path)), name=path.stem, shown=str(name_or_path))
+    text, name, shown = shipped_or_file(name_or_path, shipped=PEDAL_PROFILES, folder="pedals",
+                                       what="pedal profile", plural="profiles")
+    return _parse(text, name=name, shown=shown)
 
 
 def _parse(text: str, *, name: str, shown: str) -> PedalProfile:
