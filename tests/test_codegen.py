@@ -151,7 +151,7 @@ def test_newton_failure_names_block(cache, backend):
 
 
 # -- backends agree, fallback -------------------------------------------------------------------
-@pytest.mark.parametrize("method", ["rk4", "euler-si"])
+@pytest.mark.parametrize("method", ["rk4", "euler-si", "ros2"])
 @pytest.mark.parametrize("make,x0,p", [(lambda: damper_program(exact=False), [1.0, 0.0], [3.0, 0.1]),
                                        (cubic_block_program, [2.0], [1.5])])
 def test_c_and_python_backends_agree(cache, method, make, x0, p):

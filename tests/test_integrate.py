@@ -81,7 +81,7 @@ def step_program(*, backend="auto"):
     return compile_program(prog, key="step", backend=backend)
 
 
-@pytest.mark.parametrize("method", ["rk4", "euler-si"])
+@pytest.mark.parametrize("method", ["rk4", "euler-si", "ros2"])
 @pytest.mark.parametrize("backend", ["c", "python"])
 def test_breakpoint_is_exact_fixed_step(method, backend):
     run = integrate(step_program(backend=backend), x0=[0.0], params=[0.5], t_end=1.0, method=method, dt=0.3,

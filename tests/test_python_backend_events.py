@@ -27,7 +27,7 @@ from powerbond.graph import BondGraph, C, I, One, R, Se, Table, Zero, discrete, 
 from powerbond.simulation import integrate as integrate_module
 
 needs_cc = pytest.mark.skipif(find_compiler() is None, reason="needs a C compiler")
-METHODS = [("rk4", 1e-3), ("euler-si", 1e-3), ("RK45", None)]
+METHODS = [("rk4", 1e-3), ("euler-si", 1e-3), ("ros2", 1e-3), ("RK45", None)]
 TOL = 1e-9
 #: Event times: both backends locate a crossing to 1e-13 max(1, |t|) by the same iterations.
 EVENT_TOL = 1e-12
@@ -233,7 +233,7 @@ def test_counter_events_agree(method, dt):
 
 
 @needs_cc
-@pytest.mark.parametrize("method", ["rk4", "euler-si"])
+@pytest.mark.parametrize("method", ["rk4", "euler-si", "ros2"])
 def test_tables_in_a_fixed_step_run(method):
     model = powerbond.Model(table_graph())
     systems = {be: model.compiled(backend=be) for be in ("c", "python")}

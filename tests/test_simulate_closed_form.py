@@ -28,7 +28,8 @@ def msd_exact(t, m, k, c, x0):
 
 
 @pytest.mark.parametrize("method, dt, tolerance", [("rk4", 1e-3, 1e-9), ("LSODA", None, 1e-6), ("DOP853", None, 1e-7),
-                                                   ("Radau", None, 1e-6), ("euler-si", 1e-5, 2e-4)])
+                                                   ("Radau", None, 1e-6), ("euler-si", 1e-5, 2e-4),
+                                                   ("ros2", 1e-3, 2e-5)])
 def test_mass_spring_damper_matches_closed_form(method, dt, tolerance):
     model = mass_spring_damper()
     result = model.simulate(3.0, method=method, dt=dt, output_dt=0.01, rtol=1e-10, atol=1e-12)

@@ -4,7 +4,11 @@ Between consecutive stops ``ta < tb``: ``n = ceil(len/dt - 1e-9)`` equal steps; 
 ``a`` to ``b`` the right-hand side sees time clamped to ``[nextafter(a, +inf), nextafter(b, -inf)]``.
 
 * RK4: ``x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4)``;
-* semi-implicit Euler: ``x+ = x + h (I - h J(t, x))^-1 f(t, x)`` (the LU of ``pb_lu``).
+* semi-implicit Euler: ``x+ = x + h (I - h J(t, x))^-1 f(t, x)`` (the LU of ``pb_lu``);
+* ROS2: ``W k1 = f(a, x) + gamma h f_t``, ``W k2 = f(b, x + h k1) - 2 k1 - gamma h f_t``,
+  ``x+ = x + h (3/2 k1 + 1/2 k2)``, ``f_t = (f(b, x) - f(a, x)) / h``, ``W = I - gamma h J(a, x)``
+  held over steps, ``gamma = 1 + 1/sqrt(2)``; the quadratures by the trapezoid of ``f`` at the
+  step's ends (docs/conventions.md §8).
 
 Events (``pb_advance``): the initial events fire in order at the start. Event k fires when its
 condition crosses zero in its direction within a step while its guard holds at the step's start
@@ -26,13 +30,30 @@ STATE_LIMIT = 1e150
 ZENO_LIMIT = 100
 #: Events closer than this (relative) time do not advance time (PB_EVENT_STALL in runtime.c).
 EVENT_STALL = 2e-13
+#: ROS2's gamma, 1 + 1/sqrt(2) (PB_ROS2_GAMMA in runtime.c).
+ROS2_GAMMA = 1.7071067811865475
+#: Steps one LU of ROS2's W serves (PB_ROS2_REUSE).
+ROS2_REUSE = 4
 
 
 def _finite(x) -> bool:
     return all(abs(v) < STATE_LIMIT for v in x)
 
 
-def _step(mod, method, ta, tb, x, p, work):
+class Held:
+    """The LU of ROS2's W kept over steps (``PB_SCRATCH_HELD`` in runtime.c): made for step ``h``
+    (0: none), served ``age`` steps."""
+
+    __slots__ = ("h", "age", "lu", "piv")
+
+    def __init__(self):
+        self.drop()
+
+    def drop(self) -> None:
+        self.h, self.age, self.lu, self.piv = 0.0, 0, None, None
+
+
+def _step(mod, method, ta, tb, x, p, work, held):
     """One step (``pb_step``); returns ``(status, new_x)`` (``x`` itself is never changed)."""
     h = tb - ta
     lo, hi = math.nextafter(ta, math.inf), math.nextafter(tb, -math.inf)
@@ -69,6 +90,40 @@ def _step(mod, method, ta, tb, x, p, work):
             return ERR_SINGULAR, x
         z = _lu_solve(A, piv, [float(v) for v in f[:n]]) + [float(v) for v in f[n:]]
         xn = [xi + h * zi for xi, zi in zip(x, z)]
+    elif method == 2:
+        f, s = mod.rhs_list(lo, x, p, work)
+        if s:
+            return s, x
+        n = mod.nxf
+        fb, s = mod.rhs_list(hi, x, p, work)
+        if s:
+            return s, x
+        gh = ROS2_GAMMA * h
+        ft = [gh * (float(b) - float(a)) / (hi - lo) if hi > lo else 0.0 for a, b in zip(f[:n], fb[:n])]
+        if not abs(h - held.h) <= 1e-6 * h or held.age >= ROS2_REUSE:
+            held.h = 0.0
+            J, s = mod.jac_array(lo, x, p, work)
+            if s:
+                return s, x
+            A = [[-gh * float(v) for v in row[:n]] for row in J.tolist()[:n]]
+            for i in range(n):
+                A[i][i] += 1.0
+            piv = _lu(A, 0.0)
+            if piv is None:
+                return ERR_SINGULAR, x
+            held.h, held.age, held.lu, held.piv = h, 0, A, piv
+        held.age += 1
+        k1 = _lu_solve(held.lu, held.piv, [float(v) + d for v, d in zip(f[:n], ft)])
+        f2, s = mod.rhs_list(hi, [xi + h * k for xi, k in zip(x, k1)] + list(x[n:]), p, work)
+        if s:
+            return s, x
+        k2 = _lu_solve(held.lu, held.piv, [float(v) - (2.0 * k + d) for v, k, d in zip(f2[:n], k1, ft)])
+        xn = [xi + h * (1.5 * a + 0.5 * c) for xi, a, c in zip(x[:n], k1, k2)]
+        if n < len(x):  # the quadratures: the trapezoid of f at the step's ends
+            f3, s = mod.rhs_list(hi, xn + list(x[n:]), p, work)
+            if s:
+                return s, x
+            xn += [xi + 0.5 * h * (float(a) + float(c)) for xi, a, c in zip(x[n:], f[n:], f3[n:])]
     else:
         return ERR_METHOD, x
     if not _finite(xn):
@@ -94,6 +149,7 @@ class _Events:
 
     def __init__(self, mod, method, p, work, log_t, log_k):
         self.mod, self.method, self.p, self.work = mod, method, p, work
+        self.held = Held()
         self.directions = mod.directions
         self.n, self.nea = mod.n_events, mod.nea
         self.log_t, self.log_k, self.cap, self.count = log_t, log_k, len(log_t), 0
@@ -152,7 +208,7 @@ class _Events:
                 tm = math.nan
             if not (tm > lo and tm < hi):
                 tm = 0.5 * (lo + hi)
-            rc, xt = _step(mod, self.method, a, tm, xa, p, work)
+            rc, xt = _step(mod, self.method, a, tm, xa, p, work, self.held)
             if rc:
                 return rc, hi
             gt, rc = mod.events_list(tm, xt, p, work)
@@ -176,7 +232,7 @@ class _Events:
         (updated in place) holds the event functions at ``(ta, x)``. Returns the status."""
         mod, method, p, work = self.mod, self.method, self.p, self.work
         if self.n == 0:
-            rc, xn = _step(mod, method, ta, tb, x, p, work)
+            rc, xn = _step(mod, method, ta, tb, x, p, work, self.held)
             if not rc:
                 x[:] = xn
             return rc
@@ -184,7 +240,7 @@ class _Events:
         a = ta
         while a < tb:
             xa = list(x)
-            rc, xn = _step(mod, method, a, tb, x, p, work)
+            rc, xn = _step(mod, method, a, tb, x, p, work, self.held)
             if rc:
                 return rc
             x[:] = xn
@@ -202,7 +258,7 @@ class _Events:
                     t_hit = tk
             if t_hit < tb:  # an event before tb: step again, to the crossing
                 x[:] = xa
-                rc, xn = _step(mod, method, a, t_hit, x, p, work)
+                rc, xn = _step(mod, method, a, t_hit, x, p, work, self.held)
                 if rc:
                     return rc
                 x[:] = xn
@@ -218,6 +274,7 @@ class _Events:
                     return ERR_NONFINITE
                 self.record(t_hit, k)
             if fired:
+                self.held.drop()
                 gb, rc = mod.events_list(t_hit, x, p, work)
                 if rc:
                     return rc
@@ -259,7 +316,7 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
     try:
         if not stops:
             return 0, 0, 0.0, 0
-        if code not in (0, 1):
+        if code not in (0, 1, 2):
             return ERR_METHOD, 0, fail_t, 0
         if not _finite(x):
             return ERR_NONFINITE, 0, fail_t, 0
@@ -271,6 +328,7 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
         for s in range(len(stops) - 1):
             ta, tb = stops[s], stops[s + 1]
             length = tb - ta
+            events.held.drop()  # a stop may change the inputs (as pb_integrate)
             if length > 0.0:
                 n = max(1, math.ceil(length / dt - 1e-9))
                 for i in range(n):

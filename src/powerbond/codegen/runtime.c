@@ -50,7 +50,15 @@ static inline int pb_cell(const double *axis, int n, double u, double *s, int *i
     if (u != u) { *s = u; return 0; }
     if (u <= axis[0]) { *s = 0.0; *inside = u == axis[0]; return 0; }
     if (u >= axis[n - 1]) { *s = 1.0; *inside = 0; return n - 2; }
+    /* the cell lo with axis[lo] <= u < axis[lo + 1]: first the cell an even axis would have (one
+     * probe on a time trace sampled at a fixed rate), then bisection inside what is left */
     int lo = 0, hi = n - 1;
+    int guess = (int)((u - axis[0]) / (axis[n - 1] - axis[0]) * (double)(n - 1));
+    if (guess > 0 && guess < n - 1) {
+        if (axis[guess] <= u) lo = guess; else hi = guess;
+        if (lo == guess && axis[guess + 1] > u) hi = guess + 1;
+        else if (hi == guess && axis[guess - 1] <= u) lo = guess - 1;
+    }
     while (hi - lo > 1) { int mid = (lo + hi) / 2; if (axis[mid] <= u) lo = mid; else hi = mid; }
     *s = (u - axis[lo]) / (axis[lo + 1] - axis[lo]);
     return lo;
@@ -128,11 +136,46 @@ static int pb_lu(int n, double *A, int *piv, double reg) {
 static void pb_lu_solve(int n, const double *LU, const int *piv, double *b) {
     for (int k = 0; k < n; ++k)
         if (piv[k] != k) { double s = b[k]; b[k] = b[piv[k]]; b[piv[k]] = s; }
-    for (int k = 0; k < n; ++k)
-        for (int i = k + 1; i < n; ++i) b[i] -= LU[i * n + k] * b[k];
+    for (int i = 1; i < n; ++i) {
+        double s = b[i];
+        for (int k = 0; k < i; ++k) s -= LU[i * n + k] * b[k];
+        b[i] = s;
+    }
     for (int k = n - 1; k >= 0; --k) {
         double s = b[k];
         for (int j = k + 1; j < n; ++j) s -= LU[k * n + j] * b[j];
+        b[k] = s / LU[k * n + k];
+    }
+}
+
+/* The off-diagonal non-zeros of an LU (n x n, row-major) row by row, columns increasing: row i's
+ * multipliers are cols[rows[i] .. split[i]), its U entries cols[split[i] .. rows[i + 1]).
+ * pat: rows (n + 1), split (n), cols (up to n (n - 1)). */
+static void pb_lu_pattern(int n, const double *LU, int *pat) {
+    int *rows = pat, *split = pat + n + 1, *cols = pat + 2 * n + 1, q = 0;
+    for (int i = 0; i < n; ++i) {
+        rows[i] = q;
+        for (int j = 0; j < i; ++j) if (LU[i * n + j] != 0.0) cols[q++] = j;
+        split[i] = q;
+        for (int j = i + 1; j < n; ++j) if (LU[i * n + j] != 0.0) cols[q++] = j;
+    }
+    rows[n] = q;
+}
+
+/* pb_lu_solve over the pattern: the same operations in the same order, less those with an exact
+ * zero factor (the same result for finite values). */
+static void pb_lu_solve_sparse(int n, const double *LU, const int *piv, const int *pat, double *b) {
+    const int *rows = pat, *split = pat + n + 1, *cols = pat + 2 * n + 1;
+    for (int k = 0; k < n; ++k)
+        if (piv[k] != k) { double s = b[k]; b[k] = b[piv[k]]; b[piv[k]] = s; }
+    for (int i = 1; i < n; ++i) {
+        double s = b[i];
+        for (int q = rows[i]; q < split[i]; ++q) s -= LU[i * n + cols[q]] * b[cols[q]];
+        b[i] = s;
+    }
+    for (int k = n - 1; k >= 0; --k) {
+        double s = b[k];
+        for (int q = split[k]; q < rows[k + 1]; ++q) s -= LU[k * n + cols[q]] * b[cols[q]];
         b[k] = s / LU[k * n + k];
     }
 }
@@ -248,13 +291,24 @@ static int pb_jacobian_fd(double t, const double *x, const double *p, double *J,
 }
 
 /* ---- fixed-step integrators ------------------------------------------------------------------ */
+#define PB_METHOD_LAST 2 /* 0 rk4, 1 euler-si, 2 ros2 */
+#define PB_ROS2_GAMMA 1.7071067811865475 /* 1 + 1/sqrt(2) */
+/* ROS2 keeps the LU of W for PB_ROS2_REUSE steps of the same length (to 1e-6) within one stretch
+ * between stops (the outputs, breakpoints, a host step's ends) and until an event fires: s[PB_SCRATCH_HELD] is the step length the LU in s + 6 NX was made
+ * for (0: none), s[PB_SCRATCH_HELD + 1] the steps it has served. */
+#define PB_ROS2_REUSE 4
+#define PB_SCRATCH_HELD (6 * PB_NX + PB_NX * PB_NX)
+#define PB_SCRATCH_SIZE (PB_SCRATCH_HELD + 2)
+/* the integer scratch: the pivots (PB_NXA), then the LU's pattern (pb_lu_pattern) */
+#define PB_ISCRATCH_SIZE (PB_NXA + PB_NXA * PB_NXA + 2 * PB_NXA + 2)
+static void pb_drop_jacobian(double *s) { s[PB_SCRATCH_HELD] = 0.0; s[PB_SCRATCH_HELD + 1] = 0.0; }
 static int pb_finite_state(const double *x) {
     for (int i = 0; i < PB_NX; ++i)
         if (!(fabs(x[i]) < PB_STATE_LIMIT)) return 0;
     return 1;
 }
 
-/* One step of length h from ta to tb; x is overwritten only on success. s: 6 NX scratch + NX*NX.
+/* One step of length h from ta to tb; x is overwritten only on success. s: PB_SCRATCH_SIZE doubles.
  * The last PB_NX - PB_NXF states are quadratures nothing reads (activities): the RK4 stages skip them. */
 static int pb_step(int method, double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
     double h = tb - ta;
@@ -283,6 +337,43 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
         if (pb_lu(PB_NXF, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
         pb_lu_solve(PB_NXF, A, piv, k1);
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
+    } else if (method == 2) {
+        /* ROS2 (Verwer et al. 1999) over the leading PB_NXF states, W = I - gamma h J:
+         *   W k1 = f(ta, x) + gamma h f_t,  W k2 = f(tb, x + h k1) - 2 k1 - gamma h f_t,
+         *   x+ = x + h (3/2 k1 + 1/2 k2),  f_t = (f(tb, x) - f(ta, x)) / h;
+         * order 2 for any W (a W-method), L-stable with gamma = 1 + 1/sqrt(2); without f_t a stiff
+         * state driven by a time signal would lag it by (1 - 1/(2 gamma)) h. The quadratures
+         * take the trapezoid of f(ta, x) and f(tb, x+): at the stage point x + h k1 a stiff state
+         * (a manifold at wide-open throttle) is far from its path, and so the powers read there. */
+        double *A = s + 6 * PB_NX, *held = s + PB_SCRATCH_HELD;
+        const double gh = PB_ROS2_GAMMA * h;
+        if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
+        if ((rc = pb_rhs_impl(hi, x, p, k4, work))) return rc;
+        for (int i = 0; i < PB_NXF; ++i) k4[i] = hi > lo ? gh * (k4[i] - k1[i]) / (hi - lo) : 0.0; /* gamma h df/dt */
+        if (!(fabs(h - held[0]) <= 1e-6 * h) || held[1] >= PB_ROS2_REUSE) {
+            held[0] = 0.0;
+            if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
+            for (int i = 0; i < PB_NXF; ++i)
+                for (int j = 0; j < PB_NXF; ++j) A[i * PB_NXF + j] = (i == j ? 1.0 : 0.0) - gh * A[i * PB_NX + j];
+            if (pb_lu(PB_NXF, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
+            pb_lu_pattern(PB_NXF, A, piv + PB_NXA);
+            held[0] = h;
+            held[1] = 0.0;
+        }
+        held[1] += 1.0;
+        for (int i = 0; i < PB_NXF; ++i) k1[i] += k4[i];
+        pb_lu_solve_sparse(PB_NXF, A, piv, piv + PB_NXA, k1);
+        for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + h * k1[i];
+        for (int i = PB_NXF; i < PB_NX; ++i) xt[i] = x[i];
+        if ((rc = pb_rhs_impl(hi, xt, p, k2, work))) return rc;
+        for (int i = 0; i < PB_NXF; ++i) k2[i] -= 2.0 * k1[i] + k4[i];
+        pb_lu_solve_sparse(PB_NXF, A, piv, piv + PB_NXA, k2);
+        for (int i = 0; i < PB_NXF; ++i) xn[i] = x[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
+        if (PB_NXF < PB_NX) { /* the quadratures: the trapezoid of f at the step's ends */
+            for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i];
+            if ((rc = pb_rhs_impl(hi, xn, p, k4, work))) return rc;
+            for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i] + 0.5 * h * (k1[i] + k4[i]);
+        }
     } else {
         return PB_ERR_METHOD;
     }
@@ -394,6 +485,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             log->n++;
         }
         if (n_fired) {
+            pb_drop_jacobian(s);
             if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
             if ((rc = pb_settle(t_hit, x, p, work, gb, log))) return rc;
             stalled = t_hit - a > PB_EVENT_STALL * fmax(1.0, fabs(t_hit)) ? 0 : stalled + 1;
@@ -431,10 +523,11 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
     *n_log = 0;
     *fail_t = n_stops > 0 ? stops[0] : 0.0;
     if (n_stops <= 0) return 0;
-    if (method != 0 && method != 1) return PB_ERR_METHOD;
-    double *s = (double *)malloc(sizeof(double) * (size_t)(6 * PB_NX + (method == 1 ? PB_NX * PB_NX : 0) + 1));
-    int *piv = (int *)malloc(sizeof(int) * (size_t)(PB_NX + 1));
+    if (method < 0 || method > PB_METHOD_LAST) return PB_ERR_METHOD;
+    double *s = (double *)malloc(sizeof(double) * (size_t)PB_SCRATCH_SIZE);
+    int *piv = (int *)malloc(sizeof(int) * (size_t)PB_ISCRATCH_SIZE);
     if (!s || !piv) { free(s); free(piv); return PB_ERR_NOMEM; }
+    pb_drop_jacobian(s);
     if (!pb_finite_state(x)) { rc = PB_ERR_NONFINITE; goto done; }
     if ((rc = pb_start_events(stops[0], x, p, work, g, &log))) goto done;
     if (is_output[0]) {
@@ -443,6 +536,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
     }
     for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
         double ta = stops[sidx], tb = stops[sidx + 1], len = tb - ta;
+        pb_drop_jacobian(s); /* a stop may change the inputs */
         if (len > 0.0) {
             double r = ceil(len / dt_max - 1e-9);
             long n = r < 1.0 ? 1 : (long)r;
@@ -487,12 +581,13 @@ int pb_stepper_start(double t0, double *x, double *p, double *work, double *g, d
 
 int pb_stepper_step(int method, double ta, double tb, double dt, double *x, double *p, double *work, double *g,
                     double *y, int *n_log, double *fail_t) {
-    double s[6 * PB_NXA + PB_NXA * PB_NXA], x_keep[PB_NXA], p_keep[PB_NP + 1], w_keep[PB_NWORK + 1],
+    double s[PB_SCRATCH_SIZE], x_keep[PB_NXA], p_keep[PB_NP + 1], w_keep[PB_NWORK + 1],
         g_keep[2 * PB_NEA], stops[PB_NBREAK + 2], bps[PB_NBREAK + 1];
-    int piv[PB_NXA], rc = 0, n_stops = 0;
+    int piv[PB_ISCRATCH_SIZE], rc = 0, n_stops = 0;
     pb_log log = {NULL, NULL, 0, 0};
     *fail_t = ta;
-    if (method != 0 && method != 1) return PB_ERR_METHOD;
+    if (method < 0 || method > PB_METHOD_LAST) return PB_ERR_METHOD;
+    pb_drop_jacobian(s);
     memcpy(x_keep, x, sizeof(double) * PB_NX);
     memcpy(p_keep, p, sizeof(double) * PB_NP);
     memcpy(w_keep, work, sizeof(double) * PB_NWORK);
@@ -515,6 +610,7 @@ int pb_stepper_step(int method, double ta, double tb, double dt, double *x, doub
     for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
         double a0 = stops[sidx], b0 = stops[sidx + 1], len = b0 - a0;
         if (!(len > 0.0)) continue;
+        pb_drop_jacobian(s);
         double r = ceil(len / dt - 1e-9);
         long n = r < 1.0 ? 1 : (long)r;
         for (long i = 0; i < n; ++i) {
@@ -601,20 +697,20 @@ static void pb_batch_free(pb_batch_scratch *w) { free(w->block); free(w->iblock)
 
 static int pb_batch_alloc(const pb_batch_job *job, pb_batch_scratch *w) {
     size_t n_stops = (size_t)job->n_times + PB_NBREAK + 1;
-    size_t n_s = (size_t)(6 * PB_NX + PB_NX * PB_NX + 1);
+    size_t n_s = (size_t)PB_SCRATCH_SIZE;
     size_t sizes[10] = {(size_t)job->n_p + 1, PB_NXA, (size_t)PB_NWORK + 1, n_s, n_stops, PB_NBREAK + 1,
                         (size_t)(PB_NX + PB_NY + 1), (size_t)job->n_vars + 1, (size_t)job->n_metrics + 1,
                         (size_t)job->n_metrics + 1};
     size_t total = 2 * PB_BATCH_PAD;
     for (int k = 0; k < 10; ++k) total += sizes[k];
     w->block = (double *)malloc(sizeof(double) * total);
-    w->iblock = (int *)malloc(sizeof(int) * ((size_t)PB_NX + 1 + n_stops));
+    w->iblock = (int *)malloc(sizeof(int) * ((size_t)PB_ISCRATCH_SIZE + n_stops));
     if (!w->block || !w->iblock) { pb_batch_free(w); return PB_ERR_NOMEM; }
     double **slots[10] = {&w->p, &w->x, &w->work, &w->s, &w->stops, &w->bps, &w->val, &w->v, &w->acc, &w->prev};
     double *at = w->block + PB_BATCH_PAD; /* no cache line shared with another thread's buffers */
     for (int k = 0; k < 10; ++k) { *slots[k] = at; at += sizes[k]; }
     w->piv = w->iblock;
-    w->is_out = w->iblock + PB_NX + 1;
+    w->is_out = w->iblock + PB_ISCRATCH_SIZE;
     return 0;
 }
 
@@ -698,6 +794,7 @@ static int pb_batch_run(const pb_batch_job *job, pb_batch_scratch *w, int set, d
     memcpy(w->p, job->heads + (size_t)set * (size_t)job->n_head, sizeof(double) * (size_t)job->n_head);
     memcpy(w->x, job->x0 + (size_t)set * PB_NX, sizeof(double) * PB_NX);
     memset(w->work, 0, sizeof(double) * (PB_NWORK + 1));
+    pb_drop_jacobian(w->s);
     const int n_stops = pb_batch_stops(job, w->p, w->bps, w->stops, w->is_out);
     const double *stops = w->stops;
     const int y_all = job->y_metrics || job->y_series;
@@ -711,6 +808,7 @@ static int pb_batch_run(const pb_batch_job *job, pb_batch_scratch *w, int set, d
     for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
         double ta = stops[sidx], tb = stops[sidx + 1], len = tb - ta;
         const int is_row = w->is_out[sidx + 1];
+        pb_drop_jacobian(w->s);
         double sampled = -HUGE_VAL; /* the time at which w->v was last computed with the outputs a row needs */
         if (len > 0.0) {
             double r = ceil(len / job->dt_max - 1e-9);
@@ -777,7 +875,7 @@ int pb_batch(int method, int n_times, const double *times, double dt_max, int n_
              int n_step_vars, const int *var_a, const int *var_b, const double *var_scale, int n_metrics,
              const int *metric_var, const int *metric_red, double *metrics, int n_series, const int *series_var,
              double *series, int n_rows, int *status, double *fail_t, int *n_events, int n_threads, int *control) {
-    if (method != 0 && method != 1) return PB_ERR_METHOD;
+    if (method < 0 || method > PB_METHOD_LAST) return PB_ERR_METHOD;
     if (n_sets <= 0 || n_times <= 0) return 0;
     pb_batch_job job;
     memset(&job, 0, sizeof job);

@@ -78,7 +78,7 @@ def export_c(model, out_dir, *, dt: float | None = None, method: str | None = No
              params: dict[str, float] | None = None, name: str | None = None) -> list[Path]:
     """Write ``NAME.c``, ``NAME.h``, ``main.c`` and ``Makefile`` into ``out_dir`` (created); returns
     their paths. ``dt`` [s] the integration step (default the model's fixed step, else 1 ms),
-    ``method`` ``rk4`` or ``euler-si`` (default the model's if fixed-step, else ``euler-si``),
+    ``method`` ``rk4``, ``euler-si`` or ``ros2`` (default the model's if fixed-step, else ``euler-si``),
     ``substeps`` integration steps per host step (``NAME_step``). Bad input is a ModelError."""
     from powerbond.simulation.stepper import default_inputs, held_parameters
 
@@ -252,7 +252,7 @@ def _api(prefix, system, inputs, p, x0, slot_a, discrete, tunable, dt, method_co
         "    return m->status;",
         "}",
         f"int {prefix}_set_step({prefix}_instance *m, int method, double dt, int substeps) {{",
-        "    if ((method != 0 && method != 1) || !(dt > 0.0) || !isfinite(dt) || substeps < 1) return PB_ERR_METHOD;",
+        "    if (method < 0 || method > PB_METHOD_LAST || !(dt > 0.0) || !isfinite(dt) || substeps < 1) return PB_ERR_METHOD;",
         "    m->method = method; m->dt = dt; m->substeps = substeps;",
         f"    return {prefix}_reset(m);",
         "}",
