@@ -4,14 +4,16 @@
 
 powerbond: ``powerbond.load(vehicle_path("sedan"))``, loaded and compiled before timing, then
 ``model.simulate(1369, method=..., dt=..., output_dt=1.0, inputs=cycle_inputs(load_cycle("udds")))``,
-best of 5 wall times for RK4 at dt = 10, 5 and 2 ms (the default; also with the energy ledger's
-quadratures, as `vehicle simulate` runs it), semi-implicit Euler at dt = 20 and 10 ms, and
+best of 5 wall times for RK4 at dt = 10, 5 and 2 ms (also with the energy ledger's quadratures),
+semi-implicit Euler at dt = 20 and 10 ms, ROS2 at 20, 10 and 5 ms (the default; also with the
+ledger's quadratures, as `vehicle simulate` runs it: with their energy closure), and
 scipy's LSODA and BDF at their defaults (each variable-step method runs once first in a child
 process with a 60 s limit; a failure or a timeout is recorded, not waited for). As a check of each
 answer: the fuel used [kg] (the ``fuel_used`` signal's last value, else the trapezoid of
 ``fuel_rate``) and the largest |vehicle_speed − v_ref| [m/s].
 
-Also: the first load + derive + compile with an empty cache, and the cached reload, each the wall
+Also ``simulate_vehicle("sedan", cycle="udds")`` (the API of `vehicle simulate`: loading, the default
+method, the ledger, the summary), best of 5 in process on a warm cache; and the first load + derive + compile with an empty cache, and the cached reload, each the wall
 time of a child ``python -c`` with ``POWERBOND_CACHE_DIR`` set to a fresh directory (the second
 child with the same directory) minus that of a bare ``python -c "import powerbond"``.
 
@@ -52,13 +54,14 @@ from powerbond.vehicles.run import cycle_inputs, vehicle_path  # noqa: E402
 REPEATS = 5
 #: (method, dt): fixed-step runs in-process; variable-step ones (dt None) probed in a child first.
 RUNS = (("rk4", 0.01), ("rk4", 0.005), ("rk4", 0.002), ("rk4", 0.002, "energy"), ("euler-si", 0.02),
-        ("euler-si", 0.01), ("lsoda", None), ("bdf", None))   # "energy": with the ledger's quadratures
+        ("euler-si", 0.01), ("ros2", 0.02), ("ros2", 0.01), ("ros2", 0.005), ("ros2", 0.005, "energy"),
+        ("lsoda", None), ("bdf", None))   # "energy": with the ledger's quadratures
 VARIABLE_LIMIT = 60.0  #: [s] a variable-step run longer than this is recorded as a timeout
 OUTPUT_DT = 1.0
 DEFAULT_FASTSIM = "/tmp/fastsim-venv/bin/python"
 INSTALL_HINT = 'python -m venv /tmp/fastsim-venv && /tmp/fastsim-venv/bin/pip install "fastsim>=3.1,<3.2"'
 FASTSIM_VEHICLE, FASTSIM_CYCLE = "2012_Ford_Fusion.yaml", "udds.csv"
-TARGET_RUN, TARGET_COMPILE, TARGET_CACHED = 0.2, 5.0, 0.2  # [s]
+TARGET_RUN, TARGET_COMPILE, TARGET_CACHED = 0.2, 5.0, 0.3  # [s] (the cached reload: the whole process)
 
 #: Run in a child process: one simulation of the sedan over UDDS; prints a JSON line.
 PROBE = r"""
@@ -125,6 +128,29 @@ except Exception:
     pass
 print(json.dumps(out))
 """
+
+
+def closure(model, result) -> float | None:
+    """The energy ledger's (fuel − accounted) / fuel of a run with the energy integrals, else None."""
+    from powerbond.vehicles.ledger import ledger
+
+    return ledger(model, result).closure if any(name.startswith("energy:") for name in result.state_names) else None
+
+
+def api_run() -> dict:
+    """``simulate_vehicle("sedan", cycle="udds")`` in process, best of REPEATS after a warm-up."""
+    from powerbond.vehicles.run import simulate_vehicle
+
+    holder = {}
+
+    def once():
+        holder["run"] = simulate_vehicle("sedan", cycle="udds")
+
+    once()
+    wall = best(once, REPEATS)
+    model, result, summary = holder["run"]
+    return {"wall": wall, "method": result.method, "dt": model.settings.dt, "fuel": summary.fuel_kg,
+            "closure": summary.energy_closure}
 
 
 def check(result) -> tuple[float, float]:
@@ -211,6 +237,8 @@ def main(argv=None) -> int:
         elif "failure" in fastsim:
             print(f"FASTSim failed: {fastsim['failure']}", file=sys.stderr)
 
+        api = api_run()
+        print(f"simulate_vehicle: {api['wall']:.4f} s ({api['method']} {api['dt']} s)", file=sys.stderr)
         model = powerbond.load(vehicle_path("sedan"))
         system = model.compiled()
         trace = load_cycle("udds")
@@ -254,26 +282,34 @@ def main(argv=None) -> int:
                 rows.append((method, step, None, note, None, None, 0))
                 print(f"{method} {step}: {note}: {str(error).splitlines()[0][:160]}", file=sys.stderr)
                 continue
+            note = ""
             if "result" in holder:
                 fuel, err = check(holder["result"])
+                ratio = closure(model, holder["result"])
+                note = f"closure {ratio:.1e}" if ratio is not None else ""
             else:
                 fuel, err = first["fuel"], first["error"]
-            rows.append((method, step, min(times), "", fuel, err, len(times)))
+            rows.append((method, step, min(times), note, fuel, err, len(times)))
             print(f"{method} {step}: {min(times):.4f} s (best of {len(times)}), fuel {fuel:.4f} kg, "
                   f"max speed error {err:.3f} m/s", file=sys.stderr)
     finally:
         shutil.rmtree(cache_root, ignore_errors=True)
 
     reference = fastsim.get("best")
-    lines = ["| model | solver | step | wall time [s] | × FASTSim | fuel [kg] | max speed error [m/s] |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| model | solver | step | wall time [s] | × FASTSim | fuel [kg] | max speed error [m/s] | energy closure |",
+             "|---|---|---|---|---|---|---|---|"]
     for method, step, wall, note, fuel, err, runs in rows:
         if wall is None:
-            lines.append(f"| powerbond sedan | {method} | {step} | {note} | – | – | – |")
+            lines.append(f"| powerbond sedan | {method} | {step} | {note} | – | – | – | – |")
             continue
         shown = f"{wall:.4f}" + (f" (best of {runs})" if runs < REPEATS else "")
         ratio = f"{wall / reference:.1f}×" if reference else "–"
-        lines.append(f"| powerbond sedan | {method} | {step} | {shown} | {ratio} | {fuel:.4f} | {err:.3f} |")
+        lines.append(f"| powerbond sedan | {method} | {step} | {shown} | {ratio} | {fuel:.4f} | {err:.3f} | "
+                     f"{note.removeprefix('closure ') or '–'} |")
+    ratio = f"{api['wall'] / reference:.1f}×" if reference else "–"
+    lines.append(f"| `simulate_vehicle(\"sedan\", cycle=\"udds\")`: loading, ledger, summary | {api['method']} "
+                 f"(the default) | {api['dt'] * 1e3:g} ms | {api['wall']:.4f} | {ratio} | {api['fuel']:.4f} | – | "
+                 f"{api['closure']:.1e} |")
     if fastsim.get("missing"):
         lines.append("| FASTSim | – | – | not installed | – | – | – |")
     elif "failure" in fastsim:
@@ -290,12 +326,16 @@ def main(argv=None) -> int:
     summary = [f"- first load + derive + compile, empty cache: **{compiled['cold']:.2f} s** (target < "
                f"{TARGET_COMPILE:g} s: {met(compiled['cold'], TARGET_COMPILE)}); child process {compiled['cold_raw']:.2f} s "
                f"minus a bare `import powerbond` child {compiled['bare']:.3f} s, best of 3",
-               f"- cached reload: **{compiled['cached']:.3f} s** (target < {TARGET_CACHED:g} s: "
-               f"{met(compiled['cached'], TARGET_CACHED)}); child process {compiled['cached_raw']:.3f} s minus the bare "
-               f"import, best of 3"]
+               f"- cached reload, the whole process: **{compiled['cached_raw']:.3f} s** (target < {TARGET_CACHED:g} s: "
+               f"{met(compiled['cached_raw'], TARGET_CACHED)}); {compiled['cached']:.3f} s of it past a bare "
+               f"`import powerbond` child, best of 3",
+               f"- `simulate_vehicle(\"sedan\", cycle=\"udds\")` with the default method ({api['method']} at "
+               f"{api['dt'] * 1e3:g} ms), loading included: **{api['wall']:.3f} s** (target < {TARGET_RUN:g} s: "
+               f"{met(api['wall'], TARGET_RUN)})"
+               + (f"; {api['wall'] / reference:.0f}× FASTSim (target < 20×: {met(api['wall'] / reference, 20)})"
+                  if reference else "")]
     if timed:
-        summary.append(f"- fastest powerbond run over UDDS: **{min(timed):.3f} s** (target < {TARGET_RUN:g} s: "
-                       f"{met(min(timed), TARGET_RUN)})")
+        summary.append(f"- fastest powerbond `model.simulate` over UDDS: **{min(timed):.3f} s**")
     summary.append(f"- the sedan's compiled system: {len(system.state_names)} states")
     if "fuel" in fastsim:
         summary.append(f"- FASTSim's fuel: its fuel energy {fastsim['fuel_energy_j'] / 1e6:.2f} MJ divided by its "
@@ -332,8 +372,10 @@ def main(argv=None) -> int:
             "the end; the speed error is the largest |vehicle_speed − v_ref| at the 1 s outputs. FASTSim: best "
             f"of {REPEATS} `SimDrive.run()` calls, each on a fresh `SimDrive`, timed inside its own virtual "
             "environment's python in the same benchmark run; × FASTSim is powerbond's time over FASTSim's.\n\n"
-            f"**Targets**: the sedan over UDDS < {TARGET_RUN:g} s; first compile < {TARGET_COMPILE:g} s; cached "
-            f"reload < {TARGET_CACHED:g} s.\n\n" + table + "\n\n" + "\n".join(summary) + "\n")
+            "*energy closure*: the ledger's (fuel energy − everything accounted) / fuel energy "
+            "(`vehicles/ledger.py`), where the run integrated the energies.\n\n"
+            f"**Targets** (issue 17): `simulate_vehicle` over UDDS < {TARGET_RUN:g} s and < 20× FASTSim; first "
+            f"compile < {TARGET_COMPILE:g} s; cached reload (whole process) < {TARGET_CACHED:g} s.\n\n" + table + "\n\n" + "\n".join(summary) + "\n")
         (REPO / "docs" / "benchmarks-vehicle.md").write_text(text, encoding="utf-8")
         print("wrote docs/benchmarks-vehicle.md", file=sys.stderr)
     return 0

@@ -113,7 +113,7 @@ def test_mass_spring_damper_force_step_euler_si(tmp_path):
     assert np.max(np.abs(np.array(xs) - exact)) < 2e-4 * force / k
 
 
-@pytest.mark.parametrize("method", ["rk4", "euler-si", "ros2"])
+@pytest.mark.parametrize("method", ["rk4", "euler-si", "ros2", "mixed"])
 def test_trajectory_equals_simulate_with_held_inputs(tmp_path, method):
     model = model_of(tmp_path, RC)
     dt, substeps, n = 2.5e-4, 2, 400
@@ -131,7 +131,7 @@ def test_trajectory_equals_simulate_with_held_inputs(tmp_path, method):
     assert stepper.state_array[0] == pytest.approx(result["cap.q"][-1], abs=1e-15)
 
 
-@pytest.mark.parametrize("method, t_step", [("rk4", 6.0), ("euler-si", 6.0), ("rk4", 6.0021), ("euler-si", 6.0021), ("ros2", 6.0), ("ros2", 6.0021)])
+@pytest.mark.parametrize("method, t_step", [("rk4", 6.0), ("euler-si", 6.0), ("rk4", 6.0021), ("euler-si", 6.0021), ("ros2", 6.0), ("ros2", 6.0021), ("mixed", 6.0021)])
 def test_events_and_stick_slip_equal_simulate(tmp_path, method, t_step):
     """The clutch (slips, locks, slips again after the load step at a breakpoint, on a host-step
     boundary or inside a host step) with its engine torque an input changed now and then: the
@@ -219,8 +219,8 @@ def test_bad_input_is_a_model_error_naming_it(tmp_path):
             model.stepper(dt=bad)
     with pytest.raises(ModelError, match="substeps"):
         model.stepper(dt=1e-3, substeps=0)
-    with pytest.raises(ModelError, match="method.*mixed"):
-        model.stepper(dt=1e-3, method="mixed")
+    with pytest.raises(ModelError, match="method.*'trapezoid'.*mixed"):
+        model.stepper(dt=1e-3, method="trapezoid")
     with pytest.raises(ModelError, match="state 'cap.x'"):
         stepper.reset(state={"cap.x": 1.0})
     with pytest.raises(ModelError, match="state"):

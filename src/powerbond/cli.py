@@ -139,9 +139,9 @@ def run_options(command):
     options = [
         click.option("--t-end", type=POSITIVE, help="End time [s] (default: the file's simulation: section, else 10)."),
         click.option("--dt", type=POSITIVE,
-                     help="Step [s] of rk4 / euler-si / ros2; the largest step of the variable-step methods."),
+                     help="Step [s] of rk4 / euler-si / ros2 / mixed; the largest step of the variable-step methods."),
         click.option("--method", type=METHOD,
-                     help="rk4, euler-si, ros2, or a scipy method: LSODA (default), RK45, DOP853, Radau, BDF."),
+                     help="rk4, euler-si, ros2, mixed, or a scipy method: LSODA (default), RK45, DOP853, Radau, BDF."),
         click.option("--output-dt", type=POSITIVE, help="Output interval [s] (default t_end/1000)."),
         click.option("--rtol", type=POSITIVE, help="Relative tolerance of variable-step methods (default 1e-6)."),
         click.option("--atol", type=POSITIVE, help="Absolute tolerance of variable-step methods (default 1e-9)."),

@@ -106,7 +106,7 @@ class Count(click.ParamType):
 
 
 class MethodName(click.ParamType):
-    """An integration method's name (case-insensitive): rk4, euler-si, ros2, LSODA, RK45, DOP853, Radau, BDF."""
+    """An integration method's name (case-insensitive): rk4, euler-si, ros2, mixed, LSODA, RK45, DOP853, Radau, BDF."""
 
     name = "method"
 

@@ -20,7 +20,7 @@ def export_command():
 @click.argument("model", type=click.Path(dir_okay=False))
 @click.option("--out", "out", required=True, type=OutputFolder(), help="The folder to write MODEL.c, MODEL.h, main.c and a Makefile into.")
 @click.option("--dt", type=POSITIVE, help="The integration step [s] (default: the model's fixed step, else 1e-3).")
-@click.option("--method", type=click.Choice(["euler-si", "rk4", "ros2"], case_sensitive=False),
+@click.option("--method", type=click.Choice(["euler-si", "rk4", "ros2", "mixed"], case_sensitive=False),
               help="The fixed-step method (default: the model's if fixed-step, else euler-si).")
 @click.option("--substeps", type=Count(least=1, most=1_000_000), default=1, show_default=True,
               help="Integration steps per host step (one MODEL_step call).")
@@ -50,7 +50,7 @@ def export_c_command(model, out, dt, method, substeps, sets, name):
               help="Co-Simulation, Model Exchange or both (Model Exchange: FMI 2.0, no stick–slip friction).")
 @click.option("--dt", type=POSITIVE, help="The fixed integration step [s] inside a communication step "
               "(default: the model's fixed step, else 1e-3).")
-@click.option("--method", type=click.Choice(["euler-si", "rk4", "ros2"], case_sensitive=False),
+@click.option("--method", type=click.Choice(["euler-si", "rk4", "ros2", "mixed"], case_sensitive=False),
               help="The fixed-step method (default: the model's if fixed-step, else euler-si).")
 @click.option("--substeps", type=Count(least=1, most=1_000_000), default=1, show_default=True,
               help="The DefaultExperiment's step size in steps of --dt.")

@@ -39,7 +39,7 @@ def log_options(command):
         click.option("--ambient", type=FINITE, help="Ambient temperature [°C] (default the engine's, 24 °C)."),
         click.option("--smooth", type=POSITIVE, help="Also compare centred moving averages over this many seconds."),
         click.option("--dt", type=POSITIVE, help="Fixed step [s] (default: the vehicle file's)."),
-        click.option("--method", type=METHOD, help="rk4, euler-si or ros2 (default: the vehicle file's)."),
+        click.option("--method", type=METHOD, help="rk4, euler-si, ros2 or mixed (default: the vehicle file's)."),
     ]
     for option in reversed(options):
         command = option(command)

@@ -29,7 +29,7 @@ def vehicle():
 @click.option("--plot", type=OutputFile(*PLOT_SUFFIXES), help="Plot speeds, engine speed, gear, pedals to FILE.png.")
 @click.option("--summary", "summary_path", type=OutputFile(*JSON_SUFFIXES), help="Write the summary as FILE.json.")
 @click.option("--dt", type=POSITIVE, help="Fixed step [s] (default: the vehicle file's).")
-@click.option("--method", type=METHOD, help="rk4, euler-si or ros2 (default: the vehicle file's).")
+@click.option("--method", type=METHOD, help="rk4, euler-si, ros2 or mixed (default: the vehicle file's).")
 @click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART",
               help="Put a library part (or a file) in a slot, e.g. tyre_left=tyre_burckhardt. Repeatable.")
 @click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
@@ -114,7 +114,7 @@ def _road(road, grade):
 @click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART", help="Put a part in a slot. Repeatable.")
 @click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
 @click.option("--grade", type=FINITE, help="A constant grade (rise/run).")
-@click.option("--method", type=METHOD, default="rk4", show_default=True, help="rk4, euler-si or ros2.")
+@click.option("--method", type=METHOD, default="rk4", show_default=True, help="rk4, euler-si, ros2 or mixed.")
 @click.option("--dt", type=POSITIVE, default=0.005, show_default=True,
               help="Fixed step [s] (sedan-complete's fuel system: 1e-4).")
 @click.option("--out", type=OutputFile(*TABLE_SUFFIXES), help="Write the ledger's entries as FILE.csv.")
@@ -143,6 +143,10 @@ def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, method,
     if plot:
         sankey(book, writable(plot),
                title=f"{loaded.name} over {summary.cycle}: {book.fuel_energy / 1e6:.1f} MJ of fuel")
+    if not summary.followed:
+        fail(f"the ledger is of a run that did not follow {summary.cycle}: {loaded.name} was "
+             f"{summary.max_speed_error_mps:.3f} m/s off at t = {summary.max_speed_error_at_s:g} s (the EPA allows "
+             f"{TRACE_TOLERANCE:.3f} m/s)", RUNTIME_FAILURE)
 
 
 @vehicle.command("label")

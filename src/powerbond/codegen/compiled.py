@@ -21,7 +21,7 @@ from powerbond.errors import SimulationError
 FORMAT_VERSION = 6
 #: What ``pb_dimensions`` (C) and ``DIMENSIONS`` (Python) report, in order: the metadata's counts.
 DIMENSIONS = ("n_states", "n_quadratures", "n_outputs", "n_parameters", "n_work", "n_breakpoints", "n_events")
-FIXED_METHODS = {"rk4": 0, "euler-si": 1, "ros2": 2}
+FIXED_METHODS = {"rk4": 0, "euler-si": 1, "ros2": 2, "mixed": 3}
 ERR_NONFINITE, ERR_SINGULAR, ERR_NOMEM, ERR_METHOD, ERR_ZENO = -1, -2, -3, -4, -5
 #: ``event_directions`` entry of an event applied once at the start.
 INITIAL = 2
@@ -291,7 +291,8 @@ class CompiledSystem:
         """Fixed-step run over the sorted ``stops`` (``ceil(len/dt)`` equal steps between two stops).
 
         ``method``: ``"rk4"`` (classic Runge–Kutta), ``"euler-si"`` (x+ = x + h (I - hJ)^-1 f(x)) or
-        ``"ros2"`` (the two-stage Rosenbrock method of Verwer et al., one LU a step; docs/conventions.md §8).
+        ``"ros2"`` (the two-stage Rosenbrock method of Verwer et al.) or ``"mixed"`` (seed 002's Euler: the
+        stiff states semi-implicit, the rest explicit); docs/conventions.md §8.
         Rows are written at stops flagged in ``is_output``. Never raises for a run-time failure.
         With ``progress``, the run goes on in a thread and ``progress(share of rows written)`` is
         called about ten times a second from this one (rows not yet written hold NaN).

@@ -8,7 +8,10 @@ Between consecutive stops ``ta < tb``: ``n = ceil(len/dt - 1e-9)`` equal steps; 
 * ROS2: ``W k1 = f(a, x) + gamma h f_t``, ``W k2 = f(b, x + h k1) - 2 k1 - gamma h f_t``,
   ``x+ = x + h (3/2 k1 + 1/2 k2)``, ``f_t = (f(b, x) - f(a, x)) / h``, ``W = I - gamma h J(a, x)``
   held over steps, ``gamma = 1 + 1/sqrt(2)``; the quadratures by the trapezoid of ``f`` at the
-  step's ends (docs/conventions.md §8).
+  step's ends;
+* mixed (seed 002): ``(I - h J_SS) k_S = f_S``, ``k_N = f_N``, ``x+ = x + h k``, S the states with
+  ``h |J_ii| >= 1/2`` or an exchange ``J_ij J_ji < 0`` with ``h^2 |J_ij J_ji| >= 1/400``
+  (docs/conventions.md §8).
 
 Events (``pb_advance``): the initial events fire in order at the start. Event k fires when its
 condition crosses zero in its direction within a step while its guard holds at the step's start
@@ -124,6 +127,26 @@ def _step(mod, method, ta, tb, x, p, work, held):
             if s:
                 return s, x
             xn += [xi + 0.5 * h * (float(a) + float(c)) for xi, a, c in zip(x[n:], f[n:], f3[n:])]
+    elif method == 3:
+        f, s = mod.rhs_list(lo, x, p, work)
+        if s:
+            return s, x
+        J, s = mod.jac_array(lo, x, p, work)
+        if s:
+            return s, x
+        J = J.tolist()
+        n = mod.nxf
+        stiff = [i for i in range(n) if h * abs(J[i][i]) >= 0.5
+                 or any(j != i and J[i][j] * J[j][i] < 0.0 and h * h * -(J[i][j] * J[j][i]) >= 2.5e-3 for j in range(n))]
+        k = [float(v) for v in f]
+        if stiff:
+            A = [[(1.0 if a == b else 0.0) - h * float(J[i][j]) for b, j in enumerate(stiff)] for a, i in enumerate(stiff)]
+            piv = _lu(A, 0.0)
+            if piv is None:
+                return ERR_SINGULAR, x
+            for i, v in zip(stiff, _lu_solve(A, piv, [k[i] for i in stiff])):
+                k[i] = v
+        xn = [xi + h * ki for xi, ki in zip(x, k)]
     else:
         return ERR_METHOD, x
     if not _finite(xn):
@@ -316,7 +339,7 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
     try:
         if not stops:
             return 0, 0, 0.0, 0
-        if code not in (0, 1, 2):
+        if code not in (0, 1, 2, 3):
             return ERR_METHOD, 0, fail_t, 0
         if not _finite(x):
             return ERR_NONFINITE, 0, fail_t, 0

@@ -291,7 +291,7 @@ static int pb_jacobian_fd(double t, const double *x, const double *p, double *J,
 }
 
 /* ---- fixed-step integrators ------------------------------------------------------------------ */
-#define PB_METHOD_LAST 2 /* 0 rk4, 1 euler-si, 2 ros2 */
+#define PB_METHOD_LAST 3 /* 0 rk4, 1 euler-si, 2 ros2, 3 mixed */
 #define PB_ROS2_GAMMA 1.7071067811865475 /* 1 + 1/sqrt(2) */
 /* ROS2 keeps the LU of W for PB_ROS2_REUSE steps of the same length (to 1e-6) within one stretch
  * between stops (the outputs, breakpoints, a host step's ends) and until an event fires: s[PB_SCRATCH_HELD] is the step length the LU in s + 6 NX was made
@@ -374,6 +374,35 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
             if ((rc = pb_rhs_impl(hi, xn, p, k4, work))) return rc;
             for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i] + 0.5 * h * (k1[i] + k4[i]);
         }
+    } else if (method == 3) {
+        /* mixed Euler (seed 002): the stiff states S semi-implicit, the rest explicit,
+         *   (I - h J_SS) k_S = f_S(ta, x),  k_N = f_N(ta, x),  x+ = x + h k;
+         * state i is stiff where h |J_ii| >= 1/2 (a time constant under two steps) or where it and a
+         * state j exchange energy, J_ij J_ji < 0, at h^2 |J_ij J_ji| >= 1/400 (an oscillation of
+         * omega h >= 1/20: explicit Euler would grow it by omega^2 h / 2 per second, more than a
+         * light damping takes out); chosen anew each step from the Jacobian at (ta, x). */
+        double *A = s + 6 * PB_NX;
+        int *stiff = piv + PB_NXA, m = 0;
+        if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
+        if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
+        for (int i = 0; i < PB_NXF; ++i) {
+            int is_stiff = h * fabs(A[i * PB_NX + i]) >= 0.5;
+            for (int j = 0; j < PB_NXF && !is_stiff; ++j) {
+                double product = A[i * PB_NX + j] * A[j * PB_NX + i];
+                is_stiff = j != i && product < 0.0 && h * h * -product >= 2.5e-3;
+            }
+            if (is_stiff) stiff[m++] = i;
+        }
+        for (int a = 0; a < m; ++a)  /* I - h J_SS, compacted in place */
+            for (int b = 0; b < m; ++b)
+                A[a * m + b] = (a == b ? 1.0 : 0.0) - h * A[stiff[a] * PB_NX + stiff[b]];
+        for (int a = 0; a < m; ++a) k2[a] = k1[stiff[a]];
+        if (m > 0) {
+            if (pb_lu(m, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
+            pb_lu_solve(m, A, piv, k2);
+        }
+        for (int a = 0; a < m; ++a) k1[stiff[a]] = k2[a];
+        for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
     } else {
         return PB_ERR_METHOD;
     }

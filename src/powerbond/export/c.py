@@ -78,7 +78,7 @@ def export_c(model, out_dir, *, dt: float | None = None, method: str | None = No
              params: dict[str, float] | None = None, name: str | None = None) -> list[Path]:
     """Write ``NAME.c``, ``NAME.h``, ``main.c`` and ``Makefile`` into ``out_dir`` (created); returns
     their paths. ``dt`` [s] the integration step (default the model's fixed step, else 1 ms),
-    ``method`` ``rk4``, ``euler-si`` or ``ros2`` (default the model's if fixed-step, else ``euler-si``),
+    ``method`` ``rk4``, ``euler-si``, ``ros2`` or ``mixed`` (default the model's if fixed-step, else ``euler-si``),
     ``substeps`` integration steps per host step (``NAME_step``). Bad input is a ModelError."""
     from powerbond.simulation.stepper import default_inputs, held_parameters
 

@@ -126,7 +126,7 @@ def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float |
                method: str | None = None, substeps: int = 1, params: dict[str, float] | None = None,
                name: str | None = None, headers: str = "auto") -> Path:
     """Write the FMU ``path`` (a zip; its folder created); returns the path. ``dt`` [s] the fixed
-    integration step (default the model's fixed step, else 1 ms), ``method`` ``rk4``, ``euler-si`` or ``ros2``,
+    integration step (default the model's fixed step, else 1 ms), ``method`` ``rk4``, ``euler-si``, ``ros2`` or ``mixed``,
     ``substeps`` the DefaultExperiment's step in steps of ``dt``; ``headers``: ``"auto"`` (fmpy's FMI
     headers when installed), ``"standard"`` (required) or ``"own"`` (the wrapper's typedefs);
     ``kind`` ``"cs"``, ``"me"`` (FMI 2.0 Model Exchange, ``dt`` then only the DefaultExperiment's step)

@@ -7,7 +7,7 @@ nextafter(b, -inf)]``, so a condition such as ``t <= T`` switches exactly at a b
 
 Methods (case-insensitive):
 
-* ``"rk4"``, ``"euler-si"``, ``"ros2"``: fixed step ``dt`` [s] (required); the whole loop runs in the backend
+* ``"rk4"``, ``"euler-si"``, ``"ros2"``, ``"mixed"``: fixed step ``dt`` [s] (required); the whole loop runs in the backend
   (``CompiledSystem.integrate_fixed``) over the output times merged with the breakpoints;
 * ``"RK45"``, ``"DOP853"``, ``"Radau"``, ``"BDF"``, ``"LSODA"``: scipy's variable-step solvers with
   ``rtol``/``atol`` (and ``dt``, when given, as the largest step); the implicit ones get the compiled jacobian. They are driven step by step
@@ -35,7 +35,7 @@ from powerbond.codegen.compiled import INITIAL, CompiledSystem
 from powerbond.equations.program import AFTER_EVENT, FROM_ZERO, SETTLED, SLIP_ZERO
 from powerbond.errors import ModelError, Problem, SimulationError
 
-FIXED = ("rk4", "euler-si", "ros2")
+FIXED = ("rk4", "euler-si", "ros2", "mixed")
 SCIPY = {"rk45": "RK45", "dop853": "DOP853", "radau": "Radau", "bdf": "BDF", "lsoda": "LSODA"}
 IMPLICIT = ("Radau", "BDF", "LSODA")
 METHODS = FIXED + tuple(SCIPY.values())

@@ -1,7 +1,7 @@
 """Stepping a model from a host, one host step per call: ``Model.stepper`` (docs/export.md).
 
 ``stepper = model.stepper(dt=1.25e-3, method="euler-si", substeps=2)`` integrates with the fixed
-step ``dt`` [s]; a host step is ``substeps`` integration steps, ``host_dt = substeps * dt`` (800 Hz
+step ``dt`` [s] (``method``: ``rk4``, ``euler-si``, ``ros2`` or ``mixed``, docs/conventions.md §8); a host step is ``substeps`` integration steps, ``host_dt = substeps * dt`` (800 Hz
 inside a host calling at 400 Hz above). Each :meth:`Stepper.step` is ONE call of the compiled C
 loop (``pb_stepper_step`` in codegen/runtime.c): the sub-steps, the breakpoints inside the host
 step, the events and the friction's stick–slip all run in C, exactly as the fixed-step loop of
@@ -65,8 +65,7 @@ def check_step(dt, method, substeps) -> tuple[float, str, int]:
         raise ModelError(Problem(f"must be a positive whole number, not {substeps!r}", "substeps"))
     key = str(method).strip().lower() if isinstance(method, str) else method
     if key not in FIXED_METHODS:
-        extra = " (the mixed implicit/explicit Euler is not implemented yet)" if key == "mixed" else ""
-        raise ModelError(Problem(f"unknown method {method!r} (methods: {', '.join(METHODS)}){extra}", "method"))
+        raise ModelError(Problem(f"unknown method {method!r} (methods: {', '.join(METHODS)})", "method"))
     if substeps * dt + dt == substeps * dt:
         raise ModelError(Problem(f"a step of {dt!r} s does not advance time", "dt"))
     return dt, key, int(substeps)
