@@ -496,10 +496,11 @@ def test_vehicle_ledger_command_writes_table_and_picture(tmp_path):
 
 
 def test_the_ledger_of_a_run_off_its_trace_says_so(tmp_path):
-    """The sedan falls 1.26 m/s behind US06 at 142 s (docs/vehicles.md): the ledger is still
-    printed and written, and the command exits 1 naming the miss."""
+    """The sedan falls behind US06's hardest acceleration (docs/vehicles.md; the procedure's
+    measured run starts after its preparation run): the ledger is still printed and written, and
+    the command exits 1 naming the miss."""
     out = tmp_path / "us06.csv"
     outcome = CliRunner().invoke(main, ["vehicle", "ledger", "--cycle", "us06", "--out", str(out)])
     assert outcome.exit_code == 1, outcome.output
-    assert "closure" in outcome.output and "did not follow" in outcome.output and "m/s off at t = 14" in outcome.output
+    assert "closure" in outcome.output and "did not follow us06" in outcome.output and "m/s off at t = " in outcome.output
     assert out.read_text().splitlines()[0] == "part,element,category,energy_j"

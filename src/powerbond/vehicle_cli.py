@@ -125,6 +125,7 @@ def _road(road, grade):
 def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, method, dt, out, plot, start, ambient):
     """Where the fuel energy of a run went, per part and element (RK4 at 5 ms by default)."""
     from powerbond.vehicles.ledger import ledger, sankey
+    from powerbond.vehicles.run import TRACE_TOLERANCE
 
     try:
         loaded, result, summary = _run(vehicle_name, cycle, pedals, part_specs, road, grade, dt=dt, method=method,
