@@ -16,6 +16,26 @@ def export_command():
     """Export MODEL out of Python (standalone C, an FMU)."""
 
 
+def _model_or_vehicle(model: str, *, simulator: bool):
+    """MODEL loaded: a built-in vehicle's name, a spec sheet, or a file with ``simulator``, as a
+    driving simulator drives it (vehicles/simulator.py); any other file as it is."""
+    import yaml
+
+    from powerbond.cli import _load
+    from powerbond.vehicles.run import VEHICLES, vehicle_path
+    from powerbond.vehicles.simulator import simulator_vehicle
+    from powerbond.vehicles.slots import read_vehicle_text
+    from powerbond.vehicles.spec import is_spec
+
+    if model in VEHICLES or simulator:
+        return simulator_vehicle(vehicle_path(model))
+    try:
+        tree = yaml.safe_load(read_vehicle_text(vehicle_path(model)))
+    except (yaml.YAMLError, UnicodeError):
+        tree = None  # not YAML: the model loader says what is wrong with it
+    return simulator_vehicle(vehicle_path(model)) if is_spec(tree) else _load(model)
+
+
 @export_command.command("c")
 @click.argument("model", type=click.Path(dir_okay=False))
 @click.option("--out", "out", required=True, type=OutputFolder(), help="The folder to write MODEL.c, MODEL.h, main.c and a Makefile into.")
@@ -56,15 +76,19 @@ def export_c_command(model, out, dt, method, substeps, sets, name):
               help="The DefaultExperiment's step size in steps of --dt.")
 @click.option("--set", "sets", multiple=True, metavar="NAME=VALUE", help="Override a parameter's start value (repeatable).")
 @click.option("--name", help="The model identifier (the C name; default: the model's name).")
+@click.option("--simulator", is_flag=True, help="A vehicle file as a driving simulator drives it: pedals, lever "
+              "and grade in (implied for a built-in vehicle's name and a spec sheet).")
 @guarded
-def export_fmu_command(model, out, fmi, kind, dt, method, substeps, sets, name):
+def export_fmu_command(model, out, fmi, kind, dt, method, substeps, sets, name, simulator):
     """Write MODEL as an FMU: Co-Simulation (the fixed-step loop inside: any communication step is
     sub-stepped with steps of at most --dt), Model Exchange (FMI 2.0: the importer's solver, events by
-    indicators) or both, with its C sources and a binary for this machine (no Python)."""
-    from powerbond.cli import _assignments, _load
+    indicators) or both, with its C sources and a binary for this machine (no Python). MODEL may be
+    a built-in vehicle (sedan, suv, …) or a spec sheet: then the vehicle as a driving simulator drives
+    it (inputs throttle_pedal, brake_pedal, clutch_pedal, gear_request, grade; docs/realtime.md)."""
+    from powerbond.cli import _assignments
     from powerbond.export.fmu import export_fmu
 
-    loaded = _load(model)
+    loaded = _model_or_vehicle(model, simulator=simulator)
     path = export_fmu(loaded, out, fmi=fmi, kind=kind.lower(), dt=dt, method=method.lower() if method else None,
                       substeps=substeps, params=_assignments(sets, "--set"), name=name)
     click.echo(f"wrote {path}")
