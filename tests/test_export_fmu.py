@@ -372,3 +372,30 @@ def test_fmi3_reset_state_and_bad_calls(pi_fmu3, tmp_path):
     assert np.array_equal(run(0.0, 5), first)
     fmu.terminate()
     fmu.freeInstance()
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_powers_are_outputs_and_balance(pi_model, tmp_path, fmi):
+    """``--powers``: every one-port's NAME.power an output, e·f into the element as the results'
+    column; the one-port powers sum to zero at every communication point (power conservation at the
+    junctions), and each equals model.simulate's column at the same step."""
+    out = tmp_path / "pi_powers.fmu"
+    outcome = CliRunner().invoke(main, ["export", "fmu", str(EXAMPLES / "pi_speed.yaml"), "--out", str(out),
+                                        "--fmi", str(fmi), "--dt", "1e-3", "--method", "rk4", "--powers"])
+    assert outcome.exit_code == 0, outcome.output
+    assert validate_fmu(str(out)) == []
+    md = read_model_description(str(out))
+    powers = [v.name for v in md.modelVariables if v.name.endswith(".power")]
+    one_ports = [name for name, e in pi_model.graph.elements.items() if e.kind.is_one_port]
+    assert sorted(powers) == sorted(f"{name}.power" for name in one_ports)
+    assert all(v.causality == "output" for v in md.modelVariables if v.name in powers)
+    h, n = 1e-3, 200
+    result = simulate_fmu(str(out), stop_time=n * h, output_interval=h, output=powers,
+                          input=step_input("w_ref", 10 * h, 0.0, 10.0, h, n))
+    total = np.sum([result[name] for name in powers], axis=0)
+    scale = max(np.max(np.abs(result[name])) for name in powers)
+    assert scale > 1.0 and np.max(np.abs(total)) < 1e-9 * scale
+    native = pi_model.simulate(n * h, method="rk4", dt=h, output_dt=h,
+                               inputs={"w_ref": held_table("w_ref", h, np.where(np.arange(n) < 10, 0.0, 10.0))})
+    for name in powers:
+        np.testing.assert_allclose(result[name], native[name], rtol=0, atol=1e-9 * scale)

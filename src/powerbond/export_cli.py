@@ -76,10 +76,11 @@ def export_c_command(model, out, dt, method, substeps, sets, name):
               help="The DefaultExperiment's step size in steps of --dt.")
 @click.option("--set", "sets", multiple=True, metavar="NAME=VALUE", help="Override a parameter's start value (repeatable).")
 @click.option("--name", help="The model identifier (the C name; default: the model's name).")
+@click.option("--powers", is_flag=True, help="Every one-port's power (NAME.power, e*f into the element) an output.")
 @click.option("--simulator", is_flag=True, help="A vehicle file as a driving simulator drives it: pedals, lever "
               "and grade in (implied for a built-in vehicle's name and a spec sheet).")
 @guarded
-def export_fmu_command(model, out, fmi, kind, dt, method, substeps, sets, name, simulator):
+def export_fmu_command(model, out, fmi, kind, dt, method, substeps, sets, name, powers, simulator):
     """Write MODEL as an FMU: Co-Simulation (the fixed-step loop inside: any communication step is
     sub-stepped with steps of at most --dt), Model Exchange (FMI 2.0: the importer's solver, events by
     indicators) or both, with its C sources and a binary for this machine (no Python). MODEL may be
@@ -90,5 +91,5 @@ def export_fmu_command(model, out, fmi, kind, dt, method, substeps, sets, name, 
 
     loaded = _model_or_vehicle(model, simulator=simulator)
     path = export_fmu(loaded, out, fmi=fmi, kind=kind.lower(), dt=dt, method=method.lower() if method else None,
-                      substeps=substeps, params=_assignments(sets, "--set"), name=name)
+                      substeps=substeps, params=_assignments(sets, "--set"), name=name, powers=powers)
     click.echo(f"wrote {path}")

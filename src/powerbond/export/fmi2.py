@@ -26,7 +26,7 @@ typedefs below (written from the FMI 2.0 specification, section 2.1), so ``sourc
 
 from __future__ import annotations
 
-KIND_CODES = {"parameter": 0, "input": 1, "output": 2, "state": 3, "discrete": 4, "derivative": 5}
+KIND_CODES = {"parameter": 0, "input": 1, "output": 2, "state": 3, "discrete": 4, "derivative": 5, "power": 6}
 
 TYPES = r"""
 #ifdef PB_FMI2_STANDARD_HEADERS
@@ -260,6 +260,7 @@ PBF_EXPORT fmi2Status fmi2GetReal(fmi2Component comp, const fmi2ValueReference v
         case 0: case 4: value[i] = c->d.m.p[j]; break;
         case 1: value[i] = c->d.m.u[j]; break;
         case 2: value[i] = c->d.m.y[j]; break;
+        case 6: value[i] = pbf_power(c->d.m.y, j, pbf_pair[vr[i]]); break;
         default: value[i] = c->d.m.x[j]; break;
         }
     }
@@ -437,6 +438,11 @@ def _int_array(name: str, values: list[int], ctype: str) -> str:
     return f"static const {ctype} {name}[{len(values)}] = {{\n    " + ",\n    ".join(rows) + "\n};\n"
 
 
+#: A one-port's power from its e and f among the outputs (kind 6; FMI 2.0 and 3.0 alike).
+POWER = ("static inline double pbf_power(const double *y, int e, int pair) {\n"
+         "    return (pair > 0 ? 1.0 : -1.0) * y[e] * y[(pair > 0 ? pair : -pair) - 1];\n}\n")
+
+
 def wrapper_source(prefix: str, variables, guid: str, *, tunable: bool = True) -> str:
     """The C text of ``PREFIX_fmi2.c`` for ``variables`` (in value-reference order: each with
     ``kind`` in KIND_CODES and ``index`` into that kind's buffer) and the FMU's ``guid``."""
@@ -451,6 +457,8 @@ def wrapper_source(prefix: str, variables, guid: str, *, tunable: bool = True) -
               f'#define PBF_GUID "{guid}"\n'
               f"#define PBF_NVR {len(variables)}u\n"
               f"#define PBF_TUNABLE {1 if tunable else 0}\n"
-              "/* per value reference: 0 parameter (p), 1 input (u), 2 output (y), 3 state (x), 4 discrete (p) */\n"
-              + _int_array("pbf_kind", kinds, "unsigned char") + _int_array("pbf_index", indices, "int"))
+              "/* per value reference: 0 parameter (p), 1 input (u), 2 output (y), 3 state (x), 4 discrete (p),\n"
+              " * 6 a one-port's power: sign * y[index] * y[|pair| - 1] (pair's sign) */\n"
+              + _int_array("pbf_kind", kinds, "unsigned char") + _int_array("pbf_index", indices, "int")
+              + _int_array("pbf_pair", [int(v.pair) for v in variables], "int") + POWER)
     return head + TYPES + tables + BODY.replace("@STATE@", STATE_HELPERS).replace("@P@", prefix)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from .fmi2 import KIND_CODES, STATE_HELPERS, _int_array
+from .fmi2 import KIND_CODES, POWER, STATE_HELPERS, _int_array
 from .model_description import variable_attributes
 
 IMPLEMENTED = {
@@ -169,6 +169,7 @@ PBF_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance instance, const fmi3ValueRefer
         case 0: case 4: values[i] = c->d.m.p[j]; break;
         case 1: values[i] = c->d.m.u[j]; break;
         case 2: values[i] = c->d.m.y[j]; break;
+        case 6: values[i] = pbf_power(c->d.m.y, j, pbf_pair[vr]); break;
         default: values[i] = c->d.m.x[j]; break;
         }
     }
@@ -309,7 +310,8 @@ def wrapper_source(prefix: str, variables, token: str, header_folder: Path) -> s
     tables = (f'#include "{prefix}.c"\n\n'
               f'#define PBF_GUID "{token}"\n'
               f"#define PBF_NVR {len(variables)}u\n"
-              + _int_array("pbf_kind", kinds, "unsigned char") + _int_array("pbf_index", indices, "int"))
+              + _int_array("pbf_kind", kinds, "unsigned char") + _int_array("pbf_index", indices, "int")
+              + _int_array("pbf_pair", [int(v.pair) for v in variables], "int") + POWER)
     return head + tables + BODY.replace("@STATE@", STATE_HELPERS).replace("@P@", prefix) + stubs(header_folder)
 
 
@@ -327,7 +329,7 @@ def model_description3(*, model_name: str, identifier: str, variables, descripti
         if var.start is not None:
             attrs["start"] = repr(float(var.start))
         rows.append("    <Float64 " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>")
-    outputs = [vr for vr, var in enumerate(variables) if var.kind == "output"]
+    outputs = [vr for vr, var in enumerate(variables) if var.kind in ("output", "power")]
     structure = ["  <ModelStructure>"]
     structure += [f'    <Output valueReference="{vr}"/>' for vr in outputs]
     structure += [f'    <InitialUnknown valueReference="{vr}"/>' for vr in outputs]

@@ -78,9 +78,10 @@ def platform_folder3() -> tuple[str, str]:
     return f"{machine}-{system}", suffix
 
 
-def fmu_variables(model, *, params=None, derivatives: bool = False) -> list[Variable]:
-    """The FMU's variables in value-reference order (model_description.Variable); ``derivatives``
-    (Model Exchange): each state's ``der(NAME)`` after the rest."""
+def fmu_variables(model, *, params=None, derivatives: bool = False, powers: bool = False) -> list[Variable]:
+    """The FMU's variables in value-reference order (model_description.Variable); ``powers``: every
+    one-port's ``NAME.power`` after the outputs (e·f oriented into the element, docs/conventions.md
+    §1); ``derivatives`` (Model Exchange): each state's ``der(NAME)`` after the rest."""
     from powerbond.simulation.stepper import default_inputs, held_parameters
 
     system = model.compiled()
@@ -106,6 +107,13 @@ def fmu_variables(model, *, params=None, derivatives: bool = False) -> list[Vari
     for i, name in enumerate(system.output_names):
         add(Variable(name, "output", i, None, "discrete variable (set by the events)" if name in discrete else "",
                      discrete=name in discrete))
+    if powers:
+        where = {name: i for i, name in enumerate(system.output_names)}
+        for name, element in model.graph.elements.items():
+            if element.kind.is_one_port and f"{name}.e" in where and f"{name}.f" in where:
+                sign = model.graph.one_port_bond(name).sign_at(name)
+                add(Variable(f"{name}.power", "power", where[f"{name}.e"], None, "power into the element, e*f [W]",
+                             pair=(1 if sign > 0 else -1) * (where[f"{name}.f"] + 1)))
     for i, name in enumerate(system.state_names):
         add(Variable(name, "state", i, None, "state"))
     for name in system.discrete_names:
@@ -124,13 +132,14 @@ def fmu_variables(model, *, params=None, derivatives: bool = False) -> list[Vari
 
 def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float | None = None,
                method: str | None = None, substeps: int = 1, params: dict[str, float] | None = None,
-               name: str | None = None, headers: str = "auto") -> Path:
+               name: str | None = None, headers: str = "auto", powers: bool = False) -> Path:
     """Write the FMU ``path`` (a zip; its folder created); returns the path. ``dt`` [s] the fixed
     integration step (default the model's fixed step, else 1 ms), ``method`` ``rk4``, ``euler-si``, ``ros2`` or ``mixed``,
     ``substeps`` the DefaultExperiment's step in steps of ``dt``; ``headers``: ``"auto"`` (fmpy's FMI
     headers when installed), ``"standard"`` (required) or ``"own"`` (the wrapper's typedefs);
     ``kind`` ``"cs"``, ``"me"`` (FMI 2.0 Model Exchange, ``dt`` then only the DefaultExperiment's step)
-    or ``"both"``. Bad input is a ModelError (Model Exchange of a model with stick–slip friction too)."""
+    or ``"both"``; ``powers``: every one-port's power an output (``NAME.power``). Bad input is a
+    ModelError (Model Exchange of a model with stick–slip friction too)."""
     from powerbond import __version__
     from powerbond.codegen.compile import _no_compiler_reason, find_compiler
     if str(fmi) not in FMI_VERSIONS:
@@ -161,7 +170,7 @@ def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float |
         for extra in written:
             if extra.name in ("main.c", "Makefile"):
                 extra.unlink()
-        variables = fmu_variables(model, params=params, derivatives=kind != "cs")
+        variables = fmu_variables(model, params=params, derivatives=kind != "cs", powers=powers)
         description = (f"powerbond model {model.name}: FMI {fmi}.0 Co-Simulation, {method} at a fixed step of "
                        f"{dt!r} s (a communication step: its steps of at most that)")
         if kind == "me":

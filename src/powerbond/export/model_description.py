@@ -4,8 +4,10 @@ Variables (value references 0, 1, … in this order, unique): the tunable parame
 (``causality="parameter" variability="tunable" initial="exact"`` with their start values), the
 inputs (``causality="input"`` with the value held before the host sets one), the outputs (the
 model's named signals and every one-port's e and f, as the CSV columns: ``causality="output"``; an
-output named as an input is left out: the input is that value), the states (``local``) and the
-discrete variables (``local``, ``variability="discrete"``, the events set them).
+output named as an input is left out: the input is that value), with ``powers`` every one-port's
+``NAME.power`` (e·f oriented into the element, as the results' column: an output the wrapper
+computes from the two), the states (``local``) and the discrete variables (``local``,
+``variability="discrete"``, the events set them).
 """
 
 from __future__ import annotations
@@ -19,12 +21,13 @@ from xml.sax.saxutils import quoteattr
 @dataclass(frozen=True)
 class Variable:
     name: str
-    kind: str          # parameter | input | output | state | discrete (fmi2.KIND_CODES)
-    index: int         # into p (parameter, discrete), u (input), y (output), x (state)
+    kind: str          # parameter | input | output | state | discrete | derivative | power (fmi2.KIND_CODES)
+    index: int         # into p (parameter, discrete), u (input), y (output, a power's e), x (state)
     start: float | None = None
     description: str = ""
     discrete: bool = False   # an output that is a discrete variable (changes only at events)
     derivative: int | None = None   # Model Exchange: a state's derivative, the 1-based index of that state's variable
+    pair: int = 0      # a power: ±(1 + the index of its f in y), the sign orienting e·f into the element
 
     @property
     def attributes(self) -> dict[str, str]:
@@ -34,6 +37,7 @@ class Variable:
             "parameter": {"causality": "parameter", "variability": "tunable", "initial": "exact"},
             "input": {"causality": "input", "variability": "continuous"},
             "output": {"causality": "output", "variability": "continuous", "initial": "calculated"},
+            "power": {"causality": "output", "variability": "continuous", "initial": "calculated"},
             "state": {"causality": "local", "variability": "continuous", "initial": "calculated"},
             "discrete": {"causality": "local", "variability": "discrete", "initial": "calculated"},
             "derivative": {"causality": "local", "variability": "continuous", "initial": "calculated"},
@@ -69,7 +73,7 @@ def model_description(*, model_name: str, identifier: str, variables: list[Varia
         if var.derivative is not None:
             start += f" derivative={quoteattr(str(var.derivative))}"
         rows.append(f"    <ScalarVariable {text}>\n      <Real{start}/>\n    </ScalarVariable>")
-    outputs = [i + 1 for i, var in enumerate(variables) if var.kind == "output"]
+    outputs = [i + 1 for i, var in enumerate(variables) if var.kind in ("output", "power")]
     structure = ["  <ModelStructure>"]
     if kind != "cs":
         derivatives = [i + 1 for i, var in enumerate(variables) if var.kind == "derivative"]
