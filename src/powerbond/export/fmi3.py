@@ -19,7 +19,7 @@ import re
 from pathlib import Path
 
 from .fmi2 import KIND_CODES, POWER, STATE_HELPERS, _int_array
-from .model_description import variable_attributes
+from .model_description import unit_definitions, variable_attributes
 
 IMPLEMENTED = {
     "fmi3GetVersion", "fmi3SetDebugLogging", "fmi3InstantiateCoSimulation", "fmi3FreeInstance",
@@ -326,6 +326,8 @@ def model_description3(*, model_name: str, identifier: str, variables, descripti
         attrs = variable_attributes(var, vr)
         if var.kind == "input":
             attrs.pop("initial", None)
+        if var.unit:
+            attrs["unit"] = var.unit
         if var.start is not None:
             attrs["start"] = repr(float(var.start))
         rows.append("    <Float64 " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>")
@@ -346,6 +348,7 @@ def model_description3(*, model_name: str, identifier: str, variables, descripti
             ' canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false"'
             ' providesAdjointDerivatives="false" providesIntermediateUpdate="false" hasEventMode="false"'
             ' canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>',
+            *unit_definitions(variables),
             "  <LogCategories>",
             '    <Category name="logStatusError" description="errors: a failed step, a bad call"/>',
             "  </LogCategories>",

@@ -98,10 +98,12 @@ def fmu_variables(model, *, params=None, derivatives: bool = False, powers: bool
             seen.add(var.name)
             variables.append(var)
 
+    notes = model.graph.parameter_notes
     for i, name in enumerate(names[:system.n_parameters]):
         if name.startswith(("input:", "table:")) or name in discrete:
             continue
-        add(Variable(name, "parameter", i, float(p[i]), "parameter"))
+        unit, text = notes.get(name, ("", ""))
+        add(Variable(name, "parameter", i, float(p[i]), text or "parameter", unit=unit))
     for i, name in enumerate(model.graph.inputs):
         add(Variable(name, "input", i, float(u0[i]), "input, held over a communication step"))
     for i, name in enumerate(system.output_names):

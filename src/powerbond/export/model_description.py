@@ -28,6 +28,7 @@ class Variable:
     discrete: bool = False   # an output that is a discrete variable (changes only at events)
     derivative: int | None = None   # Model Exchange: a state's derivative, the 1-based index of that state's variable
     pair: int = 0      # a power: ±(1 + the index of its f in y), the sign orienting e·f into the element
+    unit: str = ""     # a parameter's declared unit (the model file's {value, unit, description})
 
     @property
     def attributes(self) -> dict[str, str]:
@@ -54,6 +55,14 @@ def variable_attributes(var: Variable, value_reference: int) -> dict[str, str]:
     return attrs
 
 
+def unit_definitions(variables) -> list[str]:
+    """``<UnitDefinitions>`` naming every unit a variable declares (FMI 2.0 and 3.0 alike), or nothing."""
+    units = sorted({var.unit for var in variables if var.unit})
+    if not units:
+        return []
+    return ["  <UnitDefinitions>", *(f"    <Unit name={quoteattr(unit)}/>" for unit in units), "  </UnitDefinitions>"]
+
+
 def _real(value: float) -> str:
     return repr(float(value))
 
@@ -70,6 +79,8 @@ def model_description(*, model_name: str, identifier: str, variables: list[Varia
         attrs = variable_attributes(var, vr)
         text = " ".join(f"{key}={quoteattr(value)}" for key, value in attrs.items())
         start = f" start={quoteattr(_real(var.start))}" if var.start is not None else ""
+        if var.unit:
+            start = f" unit={quoteattr(var.unit)}" + start
         if var.derivative is not None:
             start += f" derivative={quoteattr(str(var.derivative))}"
         rows.append(f"    <ScalarVariable {text}>\n      <Real{start}/>\n    </ScalarVariable>")
@@ -138,6 +149,7 @@ def model_description(*, model_name: str, identifier: str, variables: list[Varia
             f'  numberOfEventIndicators="{int(n_event_indicators)}">',
             *me_element,
             *cs_element,
+            *unit_definitions(variables),
             "  <LogCategories>",
             '    <Category name="logStatusError" description="errors: a failed step, a bad call"/>',
             '    <Category name="logAll" description="every message"/>',

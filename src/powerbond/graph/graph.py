@@ -68,6 +68,9 @@ class BondGraph:
     bonds: list[Bond] = field(default_factory=list)
     parameters: dict[str, Expr] = field(default_factory=dict)
     parameter_lines: dict[str, int] = field(default_factory=dict)
+    #: A parameter's declared unit and description (``{value: …, unit: kg, description: …}`` in a
+    #: model file), where the model gives them: name → (unit, description).
+    parameter_notes: dict[str, tuple[str, str]] = field(default_factory=dict)
     description: str = ""
     #: Tables called as functions in expressions: ``name(u)`` / ``name(u, w)``.
     tables: dict[str, Table] = field(default_factory=dict)
@@ -108,10 +111,12 @@ class BondGraph:
         self.bonds.append(bond)
         return bond
 
-    def parameter(self, name: str, value, *, line: int | None = None) -> None:
+    def parameter(self, name: str, value, *, line: int | None = None, unit: str = "", description: str = "") -> None:
         self.parameters[name] = as_expr(value)
         if line is not None:
             self.parameter_lines[name] = line
+        if unit or description:
+            self.parameter_notes[name] = (unit, description)
 
     def add_table(self, table: Table) -> Table:
         self.tables[table.name] = table

@@ -208,10 +208,12 @@ def _copy(parent: BondGraph, prefix: str, sub: BondGraph, overrides: dict[str, E
         return substitute_names(expr, mapping, calls=calls)
 
     for own, expr in sub.parameters.items():
+        unit, description = sub.parameter_notes.get(own, ("", ""))
         if own in overrides:
-            parent.parameter(named(own), overrides[own], line=line)
+            parent.parameter(named(own), overrides[own], line=line, unit=unit, description=description)
         else:
-            parent.parameter(named(own), rename(expr), line=sub.parameter_lines.get(own))
+            parent.parameter(named(own), rename(expr), line=sub.parameter_lines.get(own), unit=unit,
+                             description=description)
     for table in sub.tables.values():
         given = tables.get(table.name)
         parent.add_table(replace(given or table, name=named(table.name), line=(given.line or line) if given else table.line))

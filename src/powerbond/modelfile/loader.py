@@ -102,6 +102,8 @@ def _as_float(value: int | float) -> float:
 
 
 Section = Callable[[Node, Build], None]
+#: The keys of a declared parameter.
+PARAMETER_KEYS = {"value", "unit", "description"}
 
 
 def _name(node: Node, build: Build) -> None:
@@ -125,8 +127,33 @@ def _parameters(node: Node, build: Build) -> None:
         return
     build.duplicates(node, "parameter")
     for entry in node.unique():
-        expr = build.expression(entry.value, f"parameter '{entry.key}'", what="a parameter")
-        build.graph.parameter(entry.key, expr, line=entry.line)
+        where = f"parameter '{entry.key}'"
+        if not isinstance(entry.value, Map):
+            build.graph.parameter(entry.key, build.expression(entry.value, where, what="a parameter"), line=entry.line)
+            continue
+        # the declared form: {value: EXPR, unit: TEXT, description: TEXT}
+        for first, again in entry.value.duplicates():
+            build.problem(f"given twice (first on line {first.line})", f"{where}, {again.key}", again.line)
+        keys = {item.key: item for item in entry.value.unique()}
+        for key in sorted(set(keys) - PARAMETER_KEYS):
+            build.problem(f"unknown key (a declared parameter has {', '.join(sorted(PARAMETER_KEYS))})",
+                          f"{where}, {key}", keys[key].line)
+        if "value" not in keys:
+            build.problem("a declared parameter needs its value ({value: 1300, unit: kg, description: …})", where,
+                          entry.line)
+            continue
+        notes = {}
+        for key in ("unit", "description"):
+            item = keys.get(key)
+            if item is None:
+                continue
+            if not (isinstance(item.value, Scalar) and isinstance(item.value.value, str) and item.value.value.strip()
+                    and item.value.value.isprintable()):
+                build.problem(f"must be printable text, not {describe(item.value)}", f"{where}, {key}", item.line)
+            else:
+                notes[key] = item.value.value.strip()
+        expr = build.expression(keys["value"].value, where, what="a parameter")
+        build.graph.parameter(entry.key, expr, line=entry.line, **notes)
 
 
 def _elements(node: Node, build: Build) -> None:

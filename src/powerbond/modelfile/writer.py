@@ -28,7 +28,8 @@ def dumps_graph(graph: BondGraph, settings: SimulationSettings | None = None, *,
         lines.append(f"description: {_text(graph.description)}")
     if graph.parameters:
         lines.append("parameters:")
-        lines += [f"  {_key(name)}: {_expr(expr)}" for name, expr in graph.parameters.items()]
+        lines += [f"  {_key(name)}: {_parameter(expr, graph.parameter_notes.get(name))}"
+                  for name, expr in graph.parameters.items()]
     if graph.tables:
         lines.append("tables:")
         lines += [f"  {_key(name)}: {_table(table)}" for name, table in graph.tables.items()]
@@ -87,6 +88,16 @@ def _text(value: str) -> str:
 
 def _expr(expr) -> str:
     return json.dumps(str(expr), ensure_ascii=False)
+
+
+def _parameter(expr, notes: tuple[str, str] | None) -> str:
+    """A parameter's value, in the declared form ``{value: …, unit: …, description: …}`` when it has notes."""
+    if not notes:
+        return _expr(expr)
+    unit, description = notes
+    parts = [f"value: {_expr(expr)}"] + [f"{key}: {_text(text)}" for key, text in (("unit", unit),
+                                                                                 ("description", description)) if text]
+    return "{" + ", ".join(parts) + "}"
 
 
 def _number(value: float) -> str:
