@@ -154,17 +154,21 @@ class Stepper:
                                              f"input '{name}'"))
                 self._u[index] = _number(value, f"input '{name}'")
         else:
-            try:
-                u = np.asarray(inputs, dtype=float).reshape(-1)
-            except (TypeError, ValueError):
-                raise ModelError(Problem(f"must be a dict or an array of numbers, not {inputs!r}", "inputs")) from None
+            u = inputs
+            if not (type(u) is np.ndarray and u.dtype == np.float64 and u.ndim == 1):  # the fast path: as given
+                try:
+                    u = np.asarray(inputs, dtype=float).reshape(-1)
+                except (TypeError, ValueError):
+                    raise ModelError(Problem(f"must be a dict or an array of numbers, not {inputs!r}",
+                                             "inputs")) from None
             if u.shape[0] != len(self.input_names):
                 raise ModelError(Problem(f"has {u.shape[0]} values; the model has {len(self.input_names)} inputs "
                                          f"({', '.join(self.input_names) or 'none'})", "inputs"))
-            if not math.isfinite(u.sum()) and not np.isfinite(u).all():  # the sum first: 3x cheaper
-                bad = self.input_names[int(np.flatnonzero(~np.isfinite(u))[0])]
-                raise ModelError(Problem(f"must be a finite number, not {u[self.input_names.index(bad)]!r}",
-                                         f"input '{bad}'"))
+            values = u.tolist()   # a few inputs: Python's isfinite beats numpy's per-call overhead
+            if not all(map(math.isfinite, values)):
+                bad = next(i for i, value in enumerate(values) if not math.isfinite(value))
+                raise ModelError(Problem(f"must be a finite number, not {values[bad]!r}",
+                                         f"input '{self.input_names[bad]}'"))
             self._u[:] = u
         self._write_inputs(self._u)
 
