@@ -269,7 +269,7 @@ def test_cli(tmp_path):
                 [str(EXAMPLES / "pi_speed.yaml"), "--out", str(tmp_path / "x.fmu"), "--dt", "-1e-3"],
                 [str(EXAMPLES / "pi_speed.yaml"), "--out", str(tmp_path / "x.fmu"), "--fmi", "4"],
                 [str(EXAMPLES / "clutch.yaml"), "--out", str(tmp_path / "x.fmu"), "--kind", "me"],   # friction
-                [str(EXAMPLES / "pi_speed.yaml"), "--out", str(tmp_path / "x.fmu"), "--kind", "me", "--fmi", "3"],
+                [str(EXAMPLES / "clutch.yaml"), "--out", str(tmp_path / "x.fmu"), "--kind", "me", "--fmi", "3"],
                 [str(EXAMPLES / "pi_speed.yaml"), "--out", str(tmp_path / "x.fmu"), "--set", "nope=1"]):
         done = runner.invoke(main, ["export", "fmu", *bad])
         assert done.exit_code == 2, (bad, done.output)

@@ -1,4 +1,4 @@
-"""FMI 2.0 Model Exchange export (export/fmi2_me.py, ``export_fmu(kind="me"|"both")``), checked with fmpy:
+"""Model Exchange export, FMI 2.0 and 3.0 (export/fmi2_me.py, fmi3_me.py, ``export_fmu(kind="me"|"both")``), checked with fmpy:
 the descriptions validate, and fmpy's CVode run of the ME FMU gives ``model.simulate``'s trajectories
 with a variable-step method at a tight tolerance (LSODA, rtol 1e-10) — the shifts of the two-speed
 gearbox (state events with guards and assignments) and the road inputs of the half car (time
@@ -32,11 +32,12 @@ def folder(tmp_path_factory):
     return tmp_path_factory.mktemp("fmu_me")
 
 
-@pytest.fixture(scope="module")
-def me_fmus(folder):
-    fmus = {}
+@pytest.fixture(scope="module", params=["2", "3"])
+def me_fmus(folder, request):
+    fmus = {"fmi": request.param}
     for name in ("dc_motor", "pi_speed", "half_car", "two_speed_gearbox"):
-        fmus[name] = export_fmu(load(EXAMPLES / f"{name}.yaml"), folder / f"{name}.fmu", kind="me")
+        fmus[name] = export_fmu(load(EXAMPLES / f"{name}.yaml"), folder / request.param / f"{name}.fmu",
+                                kind="me", fmi=request.param)
     return fmus
 
 
@@ -55,6 +56,10 @@ def test_description(me_fmus):
     der = by_name["der(vehicle.p)"]
     assert der.derivative is by_name["vehicle.p"]
     assert [u.variable.name for u in md.derivatives] == ["der(vehicle.p)"]
+    if me_fmus["fmi"] == "3":   # FMI 3.0 names its event indicators: each event's condition
+        assert md.fmiVersion == "3.0"
+        assert [u.variable.name for u in md.eventIndicators] == [f"{name}.indicator"
+                                                                 for name in load(EXAMPLES / "two_speed_gearbox.yaml").compiled().event_names]
 
 
 def compare(model, fmu, t_end, output_dt):
@@ -95,11 +100,12 @@ def test_gearbox_events_against_lsoda(me_fmus):
     assert t_up <= first_second < t_up + 0.01 + 1e-9
 
 
-def test_both_kinds_in_one_fmu(folder):
+@pytest.mark.parametrize("fmi", ["2", "3"])
+def test_both_kinds_in_one_fmu(folder, fmi):
     """``both``: one FMU with the two elements; its Co-Simulation runs as the CS-only FMU does."""
     model = load(EXAMPLES / "dc_motor.yaml")
-    both = export_fmu(model, folder / "both" / "dc_motor.fmu", kind="both", dt=1e-4, method="rk4")
-    cs = export_fmu(model, folder / "cs" / "dc_motor.fmu", kind="cs", dt=1e-4, method="rk4")
+    both = export_fmu(model, folder / f"both{fmi}" / "dc_motor.fmu", kind="both", dt=1e-4, method="rk4", fmi=fmi)
+    cs = export_fmu(model, folder / f"cs{fmi}" / "dc_motor.fmu", kind="cs", dt=1e-4, method="rk4", fmi=fmi)
     assert validate_fmu(str(both)) == []
     md = read_model_description(str(both))
     assert md.modelExchange is not None and md.coSimulation is not None
@@ -115,13 +121,13 @@ def test_both_kinds_in_one_fmu(folder):
         assert np.max(np.abs(me[name] - np.asarray(ref[name]))) <= REL * np.max(np.abs(np.asarray(ref[name])))
 
 
-def test_low_level_calls(me_fmus, tmp_path):
+def test_low_level_calls(folder, tmp_path):
     """Through fmpy's FMU2Model: the ME functions, the derivatives against the states' der variables,
     errors for a wrong number of states; an ME-only FMU does not instantiate as Co-Simulation."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Model, FMU2Slave
 
-    path = str(me_fmus["dc_motor"])
+    path = str(export_fmu(load(EXAMPLES / "dc_motor.yaml"), folder / "low" / "dc_motor.fmu", kind="me"))
     md = read_model_description(path)
     unzipped = extract(path, str(tmp_path / "dc"))
     slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier="dc_motor")
@@ -160,6 +166,13 @@ def test_friction_is_refused(folder):
             export_fmu(model, folder / f"clutch_{kind}.fmu", kind=kind)
 
 
-def test_fmi3_model_exchange_is_refused(folder):
-    with pytest.raises(ModelError, match="FMI 2.0 only"):
-        export_fmu(load(EXAMPLES / "dc_motor.yaml"), folder / "x.fmu", fmi=3, kind="me")
+def test_fmi3_model_exchange_only_does_not_instantiate_as_co_simulation(folder, tmp_path):
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Slave
+
+    path = str(export_fmu(load(EXAMPLES / "dc_motor.yaml"), folder / "only3" / "dc_motor.fmu", kind="me", fmi=3))
+    md = read_model_description(path)
+    slave = FMU3Slave(guid=md.instantiationToken, unzipDirectory=extract(path, str(tmp_path / "dc3")),
+                      modelIdentifier="dc_motor")
+    with pytest.raises(Exception):
+        slave.instantiate()

@@ -67,7 +67,7 @@ def export_c_command(model, out, dt, method, substeps, sets, name):
 @click.option("--fmi", type=click.Choice(["2", "3"]), default="2", show_default=True,
               help="The FMI version: 2.0 or 3.0 (3.0 needs fmpy's FMI headers).")
 @click.option("--kind", type=click.Choice(["cs", "me", "both"], case_sensitive=False), default="cs", show_default=True,
-              help="Co-Simulation, Model Exchange or both (Model Exchange: FMI 2.0, no stick–slip friction).")
+              help="Co-Simulation, Model Exchange or both (Model Exchange: no stick–slip friction).")
 @click.option("--dt", type=POSITIVE, help="The fixed integration step [s] inside a communication step "
               "(default: the model's fixed step, else 1e-3).")
 @click.option("--method", type=click.Choice(["euler-si", "rk4", "ros2", "mixed"], case_sensitive=False),

@@ -26,7 +26,8 @@ typedefs below (written from the FMI 2.0 specification, section 2.1), so ``sourc
 
 from __future__ import annotations
 
-KIND_CODES = {"parameter": 0, "input": 1, "output": 2, "state": 3, "discrete": 4, "derivative": 5, "power": 6}
+KIND_CODES = {"parameter": 0, "input": 1, "output": 2, "state": 3, "discrete": 4, "derivative": 5, "power": 6,
+              "indicator": 7}
 
 TYPES = r"""
 #ifdef PB_FMI2_STANDARD_HEADERS

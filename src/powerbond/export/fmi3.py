@@ -276,12 +276,12 @@ PBF_EXPORT fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommu
 _TYPEDEF = re.compile(r"typedef\s+([\w\s\*]+?)\s*\b(fmi3\w+)TYPE\s*\((.*?)\);", re.S)
 
 
-def stubs(header_folder: Path) -> str:
-    """Every function of ``fmi3FunctionTypes.h`` not in IMPLEMENTED, as a stub of the same signature."""
+def stubs(header_folder: Path, implemented=IMPLEMENTED) -> str:
+    """Every function of ``fmi3FunctionTypes.h`` not in ``implemented``, as a stub of the same signature."""
     text = (header_folder / "fmi3FunctionTypes.h").read_text()
     out = []
     for ret, name, args in _TYPEDEF.findall(text):
-        if name in IMPLEMENTED:
+        if name in implemented:
             continue
         ret = " ".join(ret.split())
         args = " ".join(args.split())
@@ -299,7 +299,11 @@ def stubs(header_folder: Path) -> str:
     return "/* not supported: generated stubs of fmi3FunctionTypes.h */\n" + "\n".join(out) + "\n"
 
 
-def wrapper_source(prefix: str, variables, token: str, header_folder: Path) -> str:
+def wrapper_source(prefix: str, variables, token: str, header_folder: Path, *, kind: str = "cs") -> str:
+    """The C text of ``PREFIX_fmi3.c``: Co-Simulation, with Model Exchange added for ``kind`` ``me``
+    (only) or ``both`` (export/fmi3_me.py)."""
+    from . import fmi3_me
+
     kinds = [KIND_CODES[v.kind] for v in variables]
     indices = [int(v.index) for v in variables]
     head = (f"/* {prefix}_fmi3.c: the FMI 3.0 Co-Simulation interface of {prefix} (powerbond export fmu --fmi 3).\n"
@@ -312,11 +316,16 @@ def wrapper_source(prefix: str, variables, token: str, header_folder: Path) -> s
               f"#define PBF_NVR {len(variables)}u\n"
               + _int_array("pbf_kind", kinds, "unsigned char") + _int_array("pbf_index", indices, "int")
               + _int_array("pbf_pair", [int(v.pair) for v in variables], "int") + POWER)
-    return head + tables + BODY.replace("@STATE@", STATE_HELPERS).replace("@P@", prefix) + stubs(header_folder)
+    implemented = IMPLEMENTED | (fmi3_me.IMPLEMENTED if kind != "cs" else set())
+    text = head + tables + BODY.replace("@STATE@", STATE_HELPERS).replace("@P@", prefix) + stubs(header_folder, implemented)
+    return text if kind == "cs" else fmi3_me.me_source3(text, prefix, allow_cs=kind == "both")
 
 
 def model_description3(*, model_name: str, identifier: str, variables, description: str, version: str,
-                       step_size: float, t_end: float | None) -> str:
+                       step_size: float, t_end: float | None, kind: str = "cs") -> str:
+    """The FMI 3.0 description (``kind`` ``cs``, ``me`` or ``both``); with Model Exchange the states'
+    ``der(NAME)`` (``derivative`` their state's value reference) as ContinuousStateDerivatives and the
+    events' ``NAME.indicator`` as EventIndicators."""
     import hashlib
     import uuid
     from xml.sax.saxutils import quoteattr
@@ -330,12 +339,22 @@ def model_description3(*, model_name: str, identifier: str, variables, descripti
             attrs["unit"] = var.unit
         if var.start is not None:
             attrs["start"] = repr(float(var.start))
+        if var.derivative is not None:
+            attrs["derivative"] = str(var.derivative - 1)   # the state's value reference
         rows.append("    <Float64 " + " ".join(f"{k}={quoteattr(v)}" for k, v in attrs.items()) + "/>")
     outputs = [vr for vr, var in enumerate(variables) if var.kind in ("output", "power")]
+    derivatives = [vr for vr, var in enumerate(variables) if var.kind == "derivative"]
+    indicators = [vr for vr, var in enumerate(variables) if var.kind == "indicator"]
     structure = ["  <ModelStructure>"]
     structure += [f'    <Output valueReference="{vr}"/>' for vr in outputs]
-    structure += [f'    <InitialUnknown valueReference="{vr}"/>' for vr in outputs]
+    structure += [f'    <ContinuousStateDerivative valueReference="{vr}"/>' for vr in derivatives]
+    states = [vr for vr, var in enumerate(variables) if var.kind == "state"] if kind != "cs" else []
+    structure += [f'    <InitialUnknown valueReference="{vr}"/>' for vr in sorted(outputs + states + derivatives)]
+    structure += [f'    <EventIndicator valueReference="{vr}"/>' for vr in indicators]
     structure.append("  </ModelStructure>")
+    me_element = [f"  <ModelExchange modelIdentifier={quoteattr(identifier)} canGetAndSetFMUState=\"true\""
+                  ' canSerializeFMUState="true" providesDirectionalDerivatives="false"'
+                  ' providesAdjointDerivatives="false" needsCompletedIntegratorStep="false"/>'] if kind != "cs" else []
     experiment = 'startTime="0.0"' + (f' stopTime="{float(t_end)!r}"' if t_end else "") + f' stepSize="{float(step_size)!r}"'
 
     def text(token: str) -> str:
@@ -344,10 +363,12 @@ def model_description3(*, model_name: str, identifier: str, variables, descripti
             f'<fmiModelDescription fmiVersion="3.0" modelName={quoteattr(model_name)} instantiationToken={quoteattr(token)}'
             f" description={quoteattr(description)} generationTool={quoteattr('powerbond ' + version)}"
             ' variableNamingConvention="flat">',
+            *me_element,
+            *([] if kind == "me" else [
             f"  <CoSimulation modelIdentifier={quoteattr(identifier)} canHandleVariableCommunicationStepSize=\"true\""
             ' canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false"'
             ' providesAdjointDerivatives="false" providesIntermediateUpdate="false" hasEventMode="false"'
-            ' canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>',
+            ' canReturnEarlyAfterIntermediateUpdate="false" maxOutputDerivativeOrder="0"/>']),
             *unit_definitions(variables),
             "  <LogCategories>",
             '    <Category name="logStatusError" description="errors: a failed step, a bad call"/>',

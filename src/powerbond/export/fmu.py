@@ -78,10 +78,12 @@ def platform_folder3() -> tuple[str, str]:
     return f"{machine}-{system}", suffix
 
 
-def fmu_variables(model, *, params=None, derivatives: bool = False, powers: bool = False) -> list[Variable]:
+def fmu_variables(model, *, params=None, derivatives: bool = False, powers: bool = False,
+                  indicators: bool = False) -> list[Variable]:
     """The FMU's variables in value-reference order (model_description.Variable); ``powers``: every
     one-port's ``NAME.power`` after the outputs (e·f oriented into the element, docs/conventions.md
-    §1); ``derivatives`` (Model Exchange): each state's ``der(NAME)`` after the rest."""
+    §1); ``derivatives`` (Model Exchange): each state's ``der(NAME)`` after the rest; ``indicators``
+    (FMI 3.0 Model Exchange): each event's ``NAME.indicator`` after those."""
     from powerbond.simulation.stepper import default_inputs, held_parameters
 
     system = model.compiled()
@@ -129,6 +131,9 @@ def fmu_variables(model, *, params=None, derivatives: bool = False, powers: bool
                                          "--kind"))
             add(Variable(f"der({name})", "derivative", i, None, f"time derivative of {name}",
                          derivative=state_vr[i] + 1))
+    if indicators:
+        for k, name in enumerate(system.event_names):
+            add(Variable(f"{name}.indicator", "indicator", k, None, f"event indicator: the condition of event {name}"))
     return variables
 
 
@@ -139,7 +144,7 @@ def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float |
     integration step (default the model's fixed step, else 1 ms), ``method`` ``rk4``, ``euler-si``, ``ros2`` or ``mixed``,
     ``substeps`` the DefaultExperiment's step in steps of ``dt``; ``headers``: ``"auto"`` (fmpy's FMI
     headers when installed), ``"standard"`` (required) or ``"own"`` (the wrapper's typedefs);
-    ``kind`` ``"cs"``, ``"me"`` (FMI 2.0 Model Exchange, ``dt`` then only the DefaultExperiment's step)
+    ``kind`` ``"cs"``, ``"me"`` (Model Exchange, FMI 2.0 or 3.0, ``dt`` then only the DefaultExperiment's step)
     or ``"both"``; ``powers``: every one-port's power an output (``NAME.power``). Bad input is a
     ModelError (Model Exchange of a model with stick–slip friction too)."""
     from powerbond import __version__
@@ -150,8 +155,6 @@ def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float |
     kind = str(kind).lower()
     if kind not in KINDS:
         raise ModelError(Problem(f"{kind!r}: not a kind of FMU (cs, me or both)", "--kind"))
-    if kind != "cs" and fmi != "2":
-        raise ModelError(Problem(f"--kind {kind}: Model Exchange is implemented for FMI 2.0 only (--fmi 2)", "--kind"))
     if kind != "cs":
         check_model_exchange(model, model.compiled())
     dt, method, substeps = step_settings(model, dt=dt, method=method, substeps=substeps)
@@ -172,11 +175,12 @@ def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float |
         for extra in written:
             if extra.name in ("main.c", "Makefile"):
                 extra.unlink()
-        variables = fmu_variables(model, params=params, derivatives=kind != "cs", powers=powers)
+        variables = fmu_variables(model, params=params, derivatives=kind != "cs", powers=powers,
+                                  indicators=kind != "cs" and fmi == "3")
         description = (f"powerbond model {model.name}: FMI {fmi}.0 Co-Simulation, {method} at a fixed step of "
                        f"{dt!r} s (a communication step: its steps of at most that)")
         if kind == "me":
-            description = f"powerbond model {model.name}: FMI 2.0 Model Exchange"
+            description = f"powerbond model {model.name}: FMI {fmi}.0 Model Exchange"
         elif kind == "both":
             description = description.replace("Co-Simulation", "Model Exchange and Co-Simulation", 1)
         if fmi == "2":
@@ -193,8 +197,9 @@ def export_fmu(model, path, *, fmi: str | int = 2, kind: str = "cs", dt: float |
             wrapper_name = f"{prefix}_fmi3.c"
             xml, token = fmi3.model_description3(model_name=model.name, identifier=prefix, variables=variables,
                                                  description=description, version=__version__,
-                                                 step_size=dt * substeps, t_end=model.settings.t_end)
-            wrapper = fmi3.wrapper_source(prefix, variables, token, header_folder)
+                                                 step_size=dt if kind == "me" else dt * substeps,
+                                                 t_end=model.settings.t_end, kind=kind)
+            wrapper = fmi3.wrapper_source(prefix, variables, token, header_folder, kind=kind)
             (sources / "buildDescription.xml").write_text(fmi3.build_description(prefix, wrapper_name), encoding="utf-8")
         (sources / wrapper_name).write_text(wrapper, encoding="utf-8")
         library = Path(tmp) / "binaries" / binaries / (prefix + suffix)

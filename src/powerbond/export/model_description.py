@@ -42,6 +42,7 @@ class Variable:
             "state": {"causality": "local", "variability": "continuous", "initial": "calculated"},
             "discrete": {"causality": "local", "variability": "discrete", "initial": "calculated"},
             "derivative": {"causality": "local", "variability": "continuous", "initial": "calculated"},
+            "indicator": {"causality": "local", "variability": "continuous", "initial": "calculated"},
         }[self.kind]
 
 
