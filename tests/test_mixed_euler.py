@@ -61,3 +61,46 @@ def test_backends_agree():
     runs = [integrate(linear([[-1000.0, 5.0], [2.0, -1.0]], "mixed-agree", be), x0=[1.0, 1.0], params=[],
                       t_end=1.0, method="mixed", dt=0.01, output_dt=0.1) for be in ("c", "python")]
     np.testing.assert_allclose(runs[0].x, runs[1].x, rtol=0, atol=1e-15)
+
+
+TWO_RC = """name: two_rc
+parameters: {R1: 1.0, C1: 1.0e-3, R2: 1.0, C2: 1.0}
+elements:
+  fast: {type: '1'}
+  r1: {type: R, resistance: R1}
+  c1: {type: C, compliance: C1, q0: 1.0e-3}
+  slow: {type: '1'}
+  r2: {type: R, resistance: R2}
+  c2: {type: C, compliance: C2, q0: 1.0}
+bonds: [[fast, r1], [fast, c1], [slow, r2], [slow, c2]]
+simulation: {t_end: 0.5, method: mixed, dt: 0.01, output_dt: 0.5, stiff: [c2.q]}
+"""
+
+
+@pytest.mark.parametrize("backend", ["c", "python"])
+def test_states_the_model_names_stiff_go_implicit(tmp_path, backend):
+    """Two RC discharges, q' = -q / (R C): the fast one (h / RC = 10) chosen stiff by the rule, the
+    slow one (h / RC = 0.01) because the file names it: after n steps both are (1 + h / RC)^-n of their
+    start (explicit Euler would give the slow one (1 - h)^n)."""
+    import powerbond
+
+    path = tmp_path / "two_rc.yaml"
+    path.write_text(TWO_RC)
+    result = powerbond.load(path).simulate(backend=backend)
+    assert result["c1.q"][-1] == pytest.approx(1e-3 * 11.0 ** -50, rel=1e-12)
+    assert result["c2.q"][-1] == pytest.approx(1.01 ** -50, rel=1e-12)
+    plain = tmp_path / "plain.yaml"
+    plain.write_text(TWO_RC.replace(", stiff: [c2.q]", ""))
+    assert powerbond.load(plain).simulate(backend=backend)["c2.q"][-1] == pytest.approx(0.99 ** 50, rel=1e-12)
+
+
+def test_an_unknown_stiff_state_is_named(tmp_path):
+    from click.testing import CliRunner
+
+    from powerbond.cli import main
+
+    path = tmp_path / "bad.yaml"
+    path.write_text(TWO_RC.replace("stiff: [c2.q]", "stiff: [c3.q]"))
+    outcome = CliRunner().invoke(main, ["simulate", str(path)])
+    assert outcome.exit_code == 2 and "Traceback" not in outcome.output
+    assert "simulation setting 'stiff': no such state: c3.q (states: c1.q, c2.q)" in outcome.output

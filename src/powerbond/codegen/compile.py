@@ -132,6 +132,7 @@ def _metadata(program, layout, *, key: str, backend: str, artifact: str, source_
         "source_hash": source_hash,
         "n_states": len(program.states),
         "n_quadratures": program.n_quadratures,
+        "stiff_states": list(program.stiff_states),
         "n_outputs": len(program.outputs),
         "n_parameters": len(program.parameters),
         "n_breakpoints": len(program.breakpoints),

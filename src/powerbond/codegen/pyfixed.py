@@ -136,7 +136,7 @@ def _step(mod, method, ta, tb, x, p, work, held):
             return s, x
         J = J.tolist()
         n = mod.nxf
-        stiff = [i for i in range(n) if h * abs(J[i][i]) >= 0.5
+        stiff = [i for i in range(n) if i in mod.stiff_named or h * abs(J[i][i]) >= 0.5
                  or any(j != i and J[i][j] * J[j][i] < 0.0 and h * h * -(J[i][j] * J[j][i]) >= 2.5e-3 for j in range(n))]
         k = [float(v) for v in f]
         if stiff:

@@ -259,6 +259,8 @@ class PythonModule:
         self.nx, self.ny = int(meta["n_states"]), int(meta["n_outputs"])
         #: the states before the quadratures (PB_NXF)
         self.nxf = self.nx - int(meta.get("n_quadratures", 0))
+        #: the states the mixed Euler always takes implicitly (pb_stiff_named)
+        self.stiff_named = frozenset(int(i) for i in meta.get("stiff_states", ()))
         #: pb_event_direction: +1 rising, -1 falling, 0 both, 2 (INITIAL) applied once at the start
         self.directions = tuple(int(d) for d in namespace["EVENT_DIRECTIONS"])
         self.n_events = len(self.directions)

@@ -294,8 +294,9 @@ static int pb_jacobian_fd(double t, const double *x, const double *p, double *J,
 #define PB_METHOD_LAST 3 /* 0 rk4, 1 euler-si, 2 ros2, 3 mixed */
 #define PB_ROS2_GAMMA 1.7071067811865475 /* 1 + 1/sqrt(2) */
 /* ROS2 keeps the LU of W for PB_ROS2_REUSE steps of the same length (to 1e-6) within one stretch
- * between stops (the outputs, breakpoints, a host step's ends) and until an event fires: s[PB_SCRATCH_HELD] is the step length the LU in s + 6 NX was made
- * for (0: none), s[PB_SCRATCH_HELD + 1] the steps it has served. */
+ * between stops (the outputs, breakpoints, a host step's ends) and until an event fires:
+ * s[PB_SCRATCH_HELD] is the step length the LU in s + 6 NX was made for (0: none),
+ * s[PB_SCRATCH_HELD + 1] the steps it has served. */
 #define PB_ROS2_REUSE 4
 #define PB_SCRATCH_HELD (6 * PB_NX + PB_NX * PB_NX)
 #define PB_SCRATCH_SIZE (PB_SCRATCH_HELD + 2)
@@ -380,13 +381,14 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
          * state i is stiff where h |J_ii| >= 1/2 (a time constant under two steps) or where it and a
          * state j exchange energy, J_ij J_ji < 0, at h^2 |J_ij J_ji| >= 1/400 (an oscillation of
          * omega h >= 1/20: explicit Euler would grow it by omega^2 h / 2 per second, more than a
-         * light damping takes out); chosen anew each step from the Jacobian at (ta, x). */
+         * light damping takes out); chosen anew each step from the Jacobian at (ta, x), besides
+         * those the model names (pb_stiff_named). */
         double *A = s + 6 * PB_NX;
         int *stiff = piv + PB_NXA, m = 0;
         if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
         if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
         for (int i = 0; i < PB_NXF; ++i) {
-            int is_stiff = h * fabs(A[i * PB_NX + i]) >= 0.5;
+            int is_stiff = pb_stiff_named[i] || h * fabs(A[i * PB_NX + i]) >= 0.5;
             for (int j = 0; j < PB_NXF && !is_stiff; ++j) {
                 double product = A[i * PB_NX + j] * A[j * PB_NX + i];
                 is_stiff = j != i && product < 0.0 && h * h * -product >= 2.5e-3;

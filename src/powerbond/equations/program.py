@@ -97,6 +97,8 @@ class Program:
     discrete_names: tuple[str, ...] = ()
     #: The last ``n_quadratures`` states are integrals nothing in the program reads (activities).
     n_quadratures: int = 0
+    #: The states the mixed Euler always takes implicitly (indices; the model file's ``stiff``).
+    stiff_states: tuple[int, ...] = ()
     #: ``(element, kind, law, expression text)`` of the laws that are constants of the parameters,
     #: which the compiled system checks against each run's values (finite, in range: elements.py).
     law_checks: tuple[tuple[str, str, str, str], ...] = ()

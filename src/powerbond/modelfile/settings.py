@@ -1,7 +1,9 @@
 """``simulation:`` section of a model file → :class:`SimulationSettings`.
 
 Every setting is optional (``None`` means "the simulator's default"). Times and tolerances are
-positive finite numbers; ``method`` is the solver's name as text (the simulator checks the name).
+positive finite numbers; ``method`` is the solver's name as text (the simulator checks the name);
+``stiff`` a list of state names the mixed Euler always takes implicitly (docs/conventions.md §8;
+the compiled model checks the names).
 """
 
 from __future__ import annotations
@@ -12,12 +14,14 @@ from typing import Mapping
 
 from powerbond.errors import Problem
 
-from .yaml_nodes import Map, Node, Scalar, describe
+from .yaml_nodes import Map, Node, Scalar, Seq, describe
 
 #: The settings that are positive numbers.
 NUMBERS = ("t_end", "dt", "output_dt", "rtol", "atol")
 #: The settings that are text.
 TEXTS = ("method",)
+#: The settings that are lists of names.
+NAME_LISTS = ("stiff",)
 
 
 @dataclass(frozen=True)
@@ -30,6 +34,7 @@ class SimulationSettings:
     output_dt: float | None = None
     rtol: float | None = None
     atol: float | None = None
+    stiff: tuple[str, ...] | None = None
     #: The line each given setting is on (for messages); not part of equality.
     lines: Mapping[str, int] = field(default_factory=dict, compare=False, repr=False)
 
@@ -65,8 +70,16 @@ def parse_settings(node: Node) -> tuple[SimulationSettings, list[Problem]]:
                 values[entry.key] = value.value.strip()
             else:
                 problems.append(Problem(f"must be a name as text, not {describe(value)}", where, value.line))
+        elif entry.key in NAME_LISTS:
+            value = entry.value
+            items = list(value.items) if isinstance(value, Seq) else None
+            if items is None or not all(isinstance(item, Scalar) and isinstance(item.value, str) and item.value.strip()
+                                        for item in items):
+                problems.append(Problem(f"must be a list of state names, not {describe(value)}", where, value.line))
+            else:
+                values[entry.key] = tuple(item.value.strip() for item in items)
         else:
-            known = ", ".join(NUMBERS + TEXTS)
+            known = ", ".join(NUMBERS + TEXTS + NAME_LISTS)
             problems.append(Problem(f"unknown setting (known: {known})", where, entry.line))
             continue
         lines[entry.key] = entry.line

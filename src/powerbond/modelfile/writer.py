@@ -72,8 +72,7 @@ def dumps_graph(graph: BondGraph, settings: SimulationSettings | None = None, *,
             lines.append(f"  {_key(name)}: {{{', '.join(parts)}}}")
     given = (settings or SimulationSettings()).given()
     if given:
-        shown = ", ".join(f"{key}: {_text(value) if isinstance(value, str) else _number(value)}"
-                          for key, value in given.items())
+        shown = ", ".join(f"{key}: {_setting(value)}" for key, value in given.items())
         lines.append(f"simulation: {{{shown}}}")
     return "\n".join(lines) + "\n"
 
@@ -88,6 +87,12 @@ def _text(value: str) -> str:
 
 def _expr(expr) -> str:
     return json.dumps(str(expr), ensure_ascii=False)
+
+
+def _setting(value) -> str:
+    if isinstance(value, tuple):
+        return "[" + ", ".join(_text(item) for item in value) + "]"
+    return _text(value) if isinstance(value, str) else _number(value)
 
 
 def _parameter(expr, notes: tuple[str, str] | None) -> str:

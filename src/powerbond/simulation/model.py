@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache, cached_property
 from pathlib import Path
 
@@ -128,8 +128,8 @@ class Model:
         return self._key(activity=None)
 
     def _key(self, *, activity: str | None) -> str:
-        text = json.dumps({"graph": self.graph.canonical(), "code": code_fingerprint(), "activity": activity},
-                          sort_keys=True)
+        text = json.dumps({"graph": self.graph.canonical(), "code": code_fingerprint(), "activity": activity,
+                           "stiff": list(self.settings.stiff or ())}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:32]
 
     def compiled(self, *, backend: str = "auto", activity: str | None = None):
@@ -146,9 +146,20 @@ class Model:
             if system is None:
                 from powerbond.codegen import compile_program
 
-                system = compile_program(self.equations(activity=activity).program, key=key, backend=backend)
+                system = compile_program(self._program(activity), key=key, backend=backend)
             self._compiled[backend, activity] = system
         return self._compiled[backend, activity]
+
+    def _program(self, activity: str | None):
+        """The program to compile: the derived one with the states the model file names ``stiff``."""
+        program = self.equations(activity=activity).program
+        if not self.settings.stiff:
+            return program
+        unknown = [name for name in self.settings.stiff if name not in program.state_names]
+        if unknown:
+            raise ModelError(Problem(f"no such state: {', '.join(unknown)} (states: {', '.join(program.state_names)})",
+                                     "simulation setting 'stiff'", self.settings.lines.get("stiff")))
+        return replace(program, stiff_states=tuple(program.state_names.index(name) for name in self.settings.stiff))
 
     # -- values ---------------------------------------------------------------------------------
     def parameter_values(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
