@@ -1,4 +1,4 @@
-# expect: line 20: simulation setting 'solver': unknown setting (known: t_end, dt, output_dt, rtol, atol, method)
+# expect: line 20: simulation setting 'solver': unknown setting (known: t_end, dt, output_dt, rtol, atol, method, stiff)
 name: quarter
 parameters:
   m: 250         # body mass [kg]
