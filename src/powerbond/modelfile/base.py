@@ -87,6 +87,8 @@ def swapped_instance(instance: dict, path: Path) -> dict:
     """``instance`` with the file at ``path``: the parameter values and signal connections kept where
     the new file has that parameter or signal input, the others dropped."""
     declared = read_tree(path) if is_regular_file(path) else {}
+    if isinstance(declared, dict) and "base" in declared:  # what the new file has includes its base's
+        declared = with_base(declared, path)
     swapped = {**instance, "file": str(path)}
     for section in ("parameters", "signals"):
         if isinstance(instance.get(section), dict):
