@@ -23,8 +23,8 @@ def test_each_part_runs_alone_and_keeps_its_power_balance(part):
         result = model.simulate(0.5)
     else:
         result = model.simulate(0.5, method="rk4", dt=1e-3)
-    if not model.graph.elements:   # a driver: signals only
-        assert np.all(np.isfinite(np.asarray(result["throttle"])))
+    if not model.graph.elements:   # a driver or a delay: signals only
+        assert all(np.all(np.isfinite(np.asarray(result[name]))) for name in model.graph.signals)
         return
     scale = max([1e-9] + [float(np.max(np.abs(result[n]))) for n in result.columns() if n.endswith(".power")])
     assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
