@@ -5,6 +5,8 @@ Exit codes as every command (cli_support): 0 written, 2 bad input (a bad model, 
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import click
 
 from powerbond.cli_options import POSITIVE, Count, OutputFolder
@@ -22,6 +24,7 @@ def _model_or_vehicle(model: str, *, simulator: bool):
     import yaml
 
     from powerbond.cli import _load
+    from powerbond.errors import ModelError
     from powerbond.vehicles.run import VEHICLES, vehicle_path
     from powerbond.vehicles.simulator import simulator_vehicle
     from powerbond.vehicles.slots import read_vehicle_text
@@ -29,11 +32,15 @@ def _model_or_vehicle(model: str, *, simulator: bool):
 
     if model in VEHICLES or simulator:
         return simulator_vehicle(vehicle_path(model))
-    try:
-        tree = yaml.safe_load(read_vehicle_text(vehicle_path(model)))
-    except (yaml.YAMLError, UnicodeError):
-        tree = None  # not YAML: the model loader says what is wrong with it
-    return simulator_vehicle(vehicle_path(model)) if is_spec(tree) else _load(model)
+    path = Path(model)
+    if path.is_file():
+        try:
+            tree = yaml.safe_load(read_vehicle_text(path))
+        except (yaml.YAMLError, UnicodeError, ModelError):
+            tree = None  # not a readable YAML file: the model loader says what is wrong with it
+        if is_spec(tree):
+            return simulator_vehicle(path)
+    return _load(model)
 
 
 @export_command.command("c")
@@ -82,7 +89,7 @@ def export_c_command(model, out, dt, method, substeps, sets, name):
 @guarded
 def export_fmu_command(model, out, fmi, kind, dt, method, substeps, sets, name, powers, simulator):
     """Write MODEL as an FMU: Co-Simulation (the fixed-step loop inside: any communication step is
-    sub-stepped with steps of at most --dt), Model Exchange (FMI 2.0: the importer's solver, events by
+    sub-stepped with steps of at most --dt), Model Exchange (the importer's solver, events by
     indicators) or both, with its C sources and a binary for this machine (no Python). MODEL may be
     a built-in vehicle (sedan, suv, …) or a spec sheet: then the vehicle as a driving simulator drives
     it (inputs throttle_pedal, brake_pedal, clutch_pedal, gear_request, grade; docs/realtime.md)."""
