@@ -56,6 +56,12 @@ class Held:
         self.h, self.age, self.lu, self.piv = 0.0, 0, None, None
 
 
+def _w_lu(J, n, c):
+    """``(A, piv)``: the LU of W = I - c J over the leading n states (``pb_w_lu``); piv None if singular."""
+    A = [[(1.0 if i == j else 0.0) - c * float(v) for j, v in enumerate(row[:n])] for i, row in enumerate(J.tolist()[:n])]
+    return A, _lu(A, 0.0)
+
+
 def _step(mod, method, ta, tb, x, p, work, held):
     """One step (``pb_step``); returns ``(status, new_x)`` (``x`` itself is never changed)."""
     h = tb - ta
@@ -85,10 +91,7 @@ def _step(mod, method, ta, tb, x, p, work, held):
         if s:
             return s, x
         n = mod.nxf  # the quadratures after them take z = f (as pb_step)
-        A = [[-h * float(v) for v in row[:n]] for row in J.tolist()[:n]]
-        for i in range(n):
-            A[i][i] += 1.0
-        piv = _lu(A, 0.0)
+        A, piv = _w_lu(J, n, h)
         if piv is None:
             return ERR_SINGULAR, x
         z = _lu_solve(A, piv, [float(v) for v in f[:n]]) + [float(v) for v in f[n:]]
@@ -108,10 +111,7 @@ def _step(mod, method, ta, tb, x, p, work, held):
             J, s = mod.jac_array(lo, x, p, work)
             if s:
                 return s, x
-            A = [[-gh * float(v) for v in row[:n]] for row in J.tolist()[:n]]
-            for i in range(n):
-                A[i][i] += 1.0
-            piv = _lu(A, 0.0)
+            A, piv = _w_lu(J, n, gh)
             if piv is None:
                 return ERR_SINGULAR, x
             held.h, held.age, held.lu, held.piv = h, 0, A, piv

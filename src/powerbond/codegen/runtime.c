@@ -303,6 +303,14 @@ static int pb_jacobian_fd(double t, const double *x, const double *p, double *J,
 /* the integer scratch: the pivots (PB_NXA), then the LU's pattern (pb_lu_pattern) */
 #define PB_ISCRATCH_SIZE (PB_NXA + PB_NXA * PB_NXA + 2 * PB_NXA + 2)
 static void pb_drop_jacobian(double *s) { s[PB_SCRATCH_HELD] = 0.0; s[PB_SCRATCH_HELD + 1] = 0.0; }
+/* W = I - c J over the leading PB_NXF block (the quadratures' rows and columns dropped), J the
+ * PB_NX x PB_NX Jacobian in A, compacted in place; then its LU (euler-si: c = h; ros2: gamma h). */
+static int pb_w_lu(double c, double *A, int *piv) {
+    for (int i = 0; i < PB_NXF; ++i)
+        for (int j = 0; j < PB_NXF; ++j) A[i * PB_NXF + j] = (i == j ? 1.0 : 0.0) - c * A[i * PB_NX + j];
+    return pb_lu(PB_NXF, A, piv, 0.0) != 0 ? PB_ERR_SINGULAR : 0;
+}
+
 static int pb_finite_state(const double *x) {
     for (int i = 0; i < PB_NX; ++i)
         if (!(fabs(x[i]) < PB_STATE_LIMIT)) return 0;
@@ -328,14 +336,12 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
         if ((rc = pb_rhs_impl(hi, xt, p, k4, work))) return rc;
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     } else if (method == 1) {
-        /* (I - h J) k = f over the states nothing but quadratures: the leading PB_NXF block of J,
-         * compacted in place; the quadratures take k = f(x) (forward Euler: an activity never falls) */
+        /* (I - h J) k = f over the states but the quadratures (pb_w_lu); the quadratures take
+         * k = f(x) (forward Euler: an activity never falls) */
         double *A = s + 6 * PB_NX;
         if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
         if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
-        for (int i = 0; i < PB_NXF; ++i)
-            for (int j = 0; j < PB_NXF; ++j) A[i * PB_NXF + j] = (i == j ? 1.0 : 0.0) - h * A[i * PB_NX + j];
-        if (pb_lu(PB_NXF, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
+        if ((rc = pb_w_lu(h, A, piv))) return rc;
         pb_lu_solve(PB_NXF, A, piv, k1);
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
     } else if (method == 2) {
@@ -354,9 +360,7 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
         if (!(fabs(h - held[0]) <= 1e-6 * h) || held[1] >= PB_ROS2_REUSE) {
             held[0] = 0.0;
             if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
-            for (int i = 0; i < PB_NXF; ++i)
-                for (int j = 0; j < PB_NXF; ++j) A[i * PB_NXF + j] = (i == j ? 1.0 : 0.0) - gh * A[i * PB_NX + j];
-            if (pb_lu(PB_NXF, A, piv, 0.0) != 0) return PB_ERR_SINGULAR;
+            if ((rc = pb_w_lu(gh, A, piv))) return rc;
             pb_lu_pattern(PB_NXF, A, piv + PB_NXA);
             held[0] = h;
             held[1] = 0.0;

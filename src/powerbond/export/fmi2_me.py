@@ -40,7 +40,51 @@ typedef struct {
 #define PBF_CONT 11    /* Model Exchange: continuous-time mode */
 """
 
-ME_BODY = r"""
+#: Event mode, FMI 2.0 and 3.0 alike (``pbf_data`` with ``m``, ``time``, ``zprev``, ``dirty``).
+ME_EVENTS = r"""
+/* The events of an event mode at d->time: event k fires when, against the event functions at the
+ * end of the last event mode (d->zprev), its condition crossed in its direction and its guard holds
+ * at both (the runtime's pb_armed); those fired apply in declaration order. *changed: an assignment
+ * changed a state; *next: the first breakpoint after the time (HUGE_VAL: none). The model's status. */
+static int pbf_me_events(pbf_data *d, int *changed, double *next) {
+    @P@_instance *m = &d->m;
+    const double t = d->time;
+    int rc = 0;
+    *changed = 0;
+    *next = HUGE_VAL;
+    @P@_write_inputs(m);
+    if (PB_NEVENT > 0) {
+        double gb[2 * PB_NEA], x_before[PB_NXA];
+        int fired[PB_NEA], n_fired = 0;
+        if ((rc = pb_events_impl(t, m->x, m->p, gb, m->work))) return rc;
+        for (int k = 0; k < PB_NEVENT; ++k)
+            if (pb_event_direction[k] != PB_EVENT_INITIAL && d->zprev[PB_NEA + k] != 0.0 && gb[PB_NEA + k] != 0.0
+                && pb_crossed(pb_event_direction[k], d->zprev[k], gb[k]))
+                fired[n_fired++] = k;
+        memcpy(x_before, m->x, sizeof(double) * PB_NX);
+        for (int j = 0; j < n_fired; ++j) {
+            if ((rc = pb_event_apply_impl(fired[j], t, m->x, m->p, m->work))) return rc;
+            m->n_events += 1;
+        }
+        if (!pb_finite_state(m->x)) return PB_ERR_NONFINITE;
+        for (int i = 0; i < PB_NX; ++i) if (m->x[i] != x_before[i]) *changed = 1;
+        if (n_fired && (rc = pb_events_impl(t, m->x, m->p, gb, m->work))) return rc;
+        memcpy(d->zprev, gb, sizeof(double) * 2 * PB_NEA);
+        memcpy(m->g, gb, sizeof(double) * 2 * PB_NEA);
+    }
+    if (PB_NBREAK > 0) {
+        double bps[PB_NBREAK + 1];
+        const double after = t + 1e-12 * (fabs(t) > 1.0 ? fabs(t) : 1.0);
+        int nb = pb_breakpoints(m->p, bps);
+        for (int i = 0; i < nb; ++i)
+            if (isfinite(bps[i]) && bps[i] > after && bps[i] < *next) *next = bps[i];
+    }
+    d->dirty = 1;
+    return 0;
+}
+"""
+
+ME_BODY = ME_EVENTS + r"""
 /* ---- Model Exchange ---------------------------------------------------------------------------- */
 static int pbf_me_refresh(pbf_component *c) {
     @P@_instance *m = &c->d.m;
@@ -67,52 +111,21 @@ PBF_EXPORT fmi2Status fmi2NewDiscreteStates(fmi2Component comp, fmi2EventInfo *i
     pbf_component *c = (pbf_component *)comp;
     if (!c || !info) return fmi2Error;
     if (!c->d.me || c->d.mode != PBF_EVENT) return pbf_fail(c, "fmi2NewDiscreteStates: not in event mode");
-    @P@_instance *m = &c->d.m;
-    const double t = c->d.time;
-    int rc = 0, changed = 0;
+    int changed;
+    double next;
+    int rc = pbf_me_events(&c->d, &changed, &next);
+    if (rc) {
+        char message[300];
+        snprintf(message, sizeof message, "fmi2NewDiscreteStates at t = %.17g s: %s", c->d.time, @P@_status_message(rc));
+        return pbf_fail(c, message);
+    }
     info->newDiscreteStatesNeeded = fmi2False;
     info->terminateSimulation = fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
-    info->valuesOfContinuousStatesChanged = fmi2False;
-    info->nextEventTimeDefined = fmi2False;
-    info->nextEventTime = 0.0;
-    @P@_write_inputs(m);
-    if (PB_NEVENT > 0) {
-        double gb[2 * PB_NEA], x_before[PB_NXA];
-        int fired[PB_NEA], n_fired = 0;
-        if ((rc = pb_events_impl(t, m->x, m->p, gb, m->work))) goto failed;
-        for (int k = 0; k < PB_NEVENT; ++k)
-            if (pb_event_direction[k] != PB_EVENT_INITIAL && c->d.zprev[PB_NEA + k] != 0.0 && gb[PB_NEA + k] != 0.0
-                && pb_crossed(pb_event_direction[k], c->d.zprev[k], gb[k]))
-                fired[n_fired++] = k;
-        memcpy(x_before, m->x, sizeof(double) * PB_NX);
-        for (int j = 0; j < n_fired; ++j) {
-            if ((rc = pb_event_apply_impl(fired[j], t, m->x, m->p, m->work))) goto failed;
-            m->n_events += 1;
-        }
-        if (!pb_finite_state(m->x)) { rc = PB_ERR_NONFINITE; goto failed; }
-        for (int i = 0; i < PB_NX; ++i) if (m->x[i] != x_before[i]) changed = 1;
-        if (n_fired && (rc = pb_events_impl(t, m->x, m->p, gb, m->work))) goto failed;
-        memcpy(c->d.zprev, gb, sizeof(double) * 2 * PB_NEA);
-        memcpy(m->g, gb, sizeof(double) * 2 * PB_NEA);
-    }
     info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
-    if (PB_NBREAK > 0) {
-        double bps[PB_NBREAK + 1], next = HUGE_VAL;
-        const double after = t + 1e-12 * (fabs(t) > 1.0 ? fabs(t) : 1.0);
-        int nb = pb_breakpoints(m->p, bps);
-        for (int i = 0; i < nb; ++i)
-            if (isfinite(bps[i]) && bps[i] > after && bps[i] < next) next = bps[i];
-        if (next < HUGE_VAL) { info->nextEventTimeDefined = fmi2True; info->nextEventTime = next; }
-    }
-    c->d.dirty = 1;
+    info->nextEventTimeDefined = next < HUGE_VAL ? fmi2True : fmi2False;
+    info->nextEventTime = next < HUGE_VAL ? next : 0.0;
     return fmi2OK;
-failed:
-    {
-        char message[300];
-        snprintf(message, sizeof message, "fmi2NewDiscreteStates at t = %.17g s: %s", t, @P@_status_message(rc));
-        return pbf_fail(c, message);
-    }
 }
 
 PBF_EXPORT fmi2Status fmi2EnterContinuousTimeMode(fmi2Component comp) {

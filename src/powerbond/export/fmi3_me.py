@@ -14,6 +14,8 @@ indicators as variables: ``NAME.indicator`` (kind 7), each its event's condition
 
 from __future__ import annotations
 
+from .fmi2_me import ME_EVENTS
+
 #: The functions this module implements (no stub is generated for them).
 IMPLEMENTED = {
     "fmi3InstantiateModelExchange", "fmi3EnterEventMode", "fmi3UpdateDiscreteStates", "fmi3EnterContinuousTimeMode",
@@ -22,7 +24,7 @@ IMPLEMENTED = {
     "fmi3GetNumberOfEventIndicators", "fmi3GetNumberOfContinuousStates",
 }
 
-ME_BODY = r"""
+ME_BODY = ME_EVENTS + r"""
 /* ---- Model Exchange (FMI 3.0) ------------------------------------------------------------------ */
 static int pbf_me_refresh(pbf_component *c) {
     @P@_instance *m = &c->d.m;
@@ -74,52 +76,21 @@ PBF_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance, fmi3Boolea
     pbf_component *c = (pbf_component *)instance;
     if (!c) return fmi3Error;
     if (!c->d.me || c->d.mode != PBF_EVENT) return pbf_fail(c, "fmi3UpdateDiscreteStates: not in event mode");
-    @P@_instance *m = &c->d.m;
-    const double t = c->d.time;
-    int rc = 0, changed = 0, next_defined = 0;
-    double next = 0.0;
-    @P@_write_inputs(m);
-    if (PB_NEVENT > 0) {
-        double gb[2 * PB_NEA], x_before[PB_NXA];
-        int fired[PB_NEA], n_fired = 0;
-        if ((rc = pb_events_impl(t, m->x, m->p, gb, m->work))) goto failed;
-        for (int k = 0; k < PB_NEVENT; ++k)
-            if (pb_event_direction[k] != PB_EVENT_INITIAL && c->d.zprev[PB_NEA + k] != 0.0 && gb[PB_NEA + k] != 0.0
-                && pb_crossed(pb_event_direction[k], c->d.zprev[k], gb[k]))
-                fired[n_fired++] = k;
-        memcpy(x_before, m->x, sizeof(double) * PB_NX);
-        for (int j = 0; j < n_fired; ++j) {
-            if ((rc = pb_event_apply_impl(fired[j], t, m->x, m->p, m->work))) goto failed;
-            m->n_events += 1;
-        }
-        if (!pb_finite_state(m->x)) { rc = PB_ERR_NONFINITE; goto failed; }
-        for (int i = 0; i < PB_NX; ++i) if (m->x[i] != x_before[i]) changed = 1;
-        if (n_fired && (rc = pb_events_impl(t, m->x, m->p, gb, m->work))) goto failed;
-        memcpy(c->d.zprev, gb, sizeof(double) * 2 * PB_NEA);
-        memcpy(m->g, gb, sizeof(double) * 2 * PB_NEA);
-    }
-    if (PB_NBREAK > 0) {
-        double bps[PB_NBREAK + 1], first = HUGE_VAL;
-        const double after = t + 1e-12 * (fabs(t) > 1.0 ? fabs(t) : 1.0);
-        int nb = pb_breakpoints(m->p, bps);
-        for (int i = 0; i < nb; ++i)
-            if (isfinite(bps[i]) && bps[i] > after && bps[i] < first) first = bps[i];
-        if (first < HUGE_VAL) { next_defined = 1; next = first; }
+    int changed;
+    double next;
+    int rc = pbf_me_events(&c->d, &changed, &next);
+    if (rc) {
+        char message[300];
+        snprintf(message, sizeof message, "fmi3UpdateDiscreteStates at t = %.17g s: %s", c->d.time, @P@_status_message(rc));
+        return pbf_fail(c, message);
     }
     if (discreteStatesNeedUpdate) *discreteStatesNeedUpdate = fmi3False;
     if (terminateSimulation) *terminateSimulation = fmi3False;
     if (nominalsOfContinuousStatesChanged) *nominalsOfContinuousStatesChanged = fmi3False;
     if (valuesOfContinuousStatesChanged) *valuesOfContinuousStatesChanged = changed ? fmi3True : fmi3False;
-    if (nextEventTimeDefined) *nextEventTimeDefined = next_defined ? fmi3True : fmi3False;
-    if (nextEventTime) *nextEventTime = next;
-    c->d.dirty = 1;
+    if (nextEventTimeDefined) *nextEventTimeDefined = next < HUGE_VAL ? fmi3True : fmi3False;
+    if (nextEventTime) *nextEventTime = next < HUGE_VAL ? next : 0.0;
     return fmi3OK;
-failed:
-    {
-        char message[300];
-        snprintf(message, sizeof message, "fmi3UpdateDiscreteStates at t = %.17g s: %s", t, @P@_status_message(rc));
-        return pbf_fail(c, message);
-    }
 }
 
 PBF_EXPORT fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance) {
