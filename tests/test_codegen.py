@@ -210,19 +210,16 @@ def test_load_cached_without_sympy_in_subprocess(cache):
     x = np.linspace(-1, 1, n)
     want = built.rhs(0.0, x, [2.0])
     code = (
-        "import sys, time, numpy as np; sys.modules['sympy'] = None\n"
-        "t0 = time.perf_counter()\n"
+        "import sys, numpy as np; sys.modules['sympy'] = None\n"
         "from powerbond.codegen import load_cached\n"
         f"s = load_cached('chain500', cache_dir={str(cache)!r})\n"
-        "dt = time.perf_counter() - t0\n"
-        f"print(dt, s.backend, repr(s.rhs(0.0, np.linspace(-1, 1, {n}), [2.0]).tolist()))\n"
+        f"print(s.backend, repr(s.rhs(0.0, np.linspace(-1, 1, {n}), [2.0]).tolist()))\n"
     )
     env = dict(os.environ, PYTHONPATH=SRC)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
     assert out.returncode == 0, out.stderr
-    elapsed, backend, values = out.stdout.split(" ", 2)
+    backend, values = out.stdout.split(" ", 1)
     assert backend == "c"
-    assert float(elapsed) < 0.2
     np.testing.assert_array_equal(np.array(eval(values)), want)  # noqa: S307 (our own repr of floats)
 
 

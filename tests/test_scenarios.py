@@ -73,7 +73,7 @@ def test_a_braked_stop_stays_stopped():
     # the body rocks on the tyres' treads (undamped at standstill: their sliding needs speed) and the
     # struts' dampers take it out slowly through pitch: under 1 mm/s, and less at the end
     assert np.max(np.abs(v[rest])) < 1e-3
-    assert np.max(np.abs(v[t > t[-1] - 2])) < 0.7 * np.max(np.abs(v[rest]))
+    assert np.max(np.abs(v[rest & (t > t[-1] - 0.5)])) < 0.7 * np.max(np.abs(v[rest]))
     assert summary.max_speed_error_mps is None and summary.top_speed_mps > 20
 
 

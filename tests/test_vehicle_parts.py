@@ -328,8 +328,13 @@ def test_a_road_profile_must_increase_in_distance(tmp_path):
     assert table.values == pytest.approx((0.02, 0.01, 0.0))   # central differences inside
 
 
-def test_the_lockup_clutch_holds_zero_slip_on_the_highway():
-    _, result, _ = simulate_vehicle("sedan", "hwfet")
+@pytest.mark.parametrize("cycle, method, dt", [("hwfet", None, None), ("us06", "ros2", 0.02)])
+def test_the_lockup_clutch_holds_zero_slip_on_the_highway(cycle, method, dt):
+    """A locked clutch does not slip. On US06 at ROS2 20 ms the lock-up once locked with 2.2 rad/s of
+    slip and held it: its command was a signal that jumped inside a step (now an event of
+    gearbox.yaml), so the step's result jumped with the trial step's length, and the lock's location
+    ended on the far side of that jump."""
+    _, result, _ = simulate_vehicle("sedan", cycle, method=method, dt=dt, energy=False)
     stuck = np.asarray(result["converter.clutch.stuck"]) == 1
     assert stuck.mean() > 0.5
     slip = np.asarray(result["engine_speed"]) - np.asarray(result["converter.turbine_inertia.f"])

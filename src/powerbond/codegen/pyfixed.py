@@ -106,7 +106,7 @@ def _step(mod, method, ta, tb, x, p, work, held):
             return s, x
         gh = ROS2_GAMMA * h
         ft = [gh * (float(b) - float(a)) / (hi - lo) if hi > lo else 0.0 for a, b in zip(f[:n], fb[:n])]
-        if not abs(h - held.h) <= 1e-6 * h or held.age >= ROS2_REUSE:
+        if not abs(h - held.h) <= 1e-14 * _fmax(1.0, abs(tb)) or held.age >= ROS2_REUSE:  # runtime.c: the rounding of the times
             held.h = 0.0
             J, s = mod.jac_array(lo, x, p, work)
             if s:
@@ -270,6 +270,17 @@ class _Events:
             gb, rc = mod.events_list(tb, x, p, work)
             if rc:
                 return rc
+            if method == 2 and self.held.age > 1 and any(self.armed(k, g, gb) for k in range(self.n)):
+                # a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), as
+                # every trial step of locate does (pb_advance in runtime.c)
+                self.held.drop()
+                rc, xn = _step(mod, method, a, tb, xa, p, work, self.held)
+                if rc:
+                    return rc
+                x[:] = xn
+                gb, rc = mod.events_list(tb, x, p, work)
+                if rc:
+                    return rc
             t_hit = tb
             for k in range(self.n):
                 if not self.armed(k, g, gb):

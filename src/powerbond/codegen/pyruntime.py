@@ -20,6 +20,8 @@ from powerbond.codegen.pylookup import (pb_lookup1, pb_lookup2, pb_lookup2_du, p
 NAN, INF = math.nan, math.inf
 STATE_LIMIT = 1e150
 NEWTON_MAXIT, NEWTON_RTOL, NEWTON_ATOL = 50, 1e-12, 1e-14
+#: a residual within this share of the size of its terms J u is at rounding level (runtime.c)
+NEWTON_ROUNDING = 1e-14
 ARITH_ERRORS = (ArithmeticError, ValueError)
 
 
@@ -211,6 +213,8 @@ def _newton_damped(f, ctx, u):
         if not math.isfinite(scale):
             return u, False
         J = [list(map(float, row)) for row in J]
+        rounding = all(abs(ri) <= NEWTON_ROUNDING * sum(abs(a * uj) for a, uj in zip(row, u)) + NEWTON_ATOL
+                       for ri, row in zip(r, J))
         try:
             piv = _lu(J, 1e-13 * (scale if scale > 0.0 else 1.0))
             du = _lu_solve(J, piv, [-v for v in r])
@@ -218,7 +222,7 @@ def _newton_damped(f, ctx, u):
             return u, False
         if not all(math.isfinite(d) for d in du):
             return u, False
-        if all(abs(d) <= NEWTON_RTOL * abs(ui) + NEWTON_ATOL for d, ui in zip(du, u)):
+        if rounding or all(abs(d) <= NEWTON_RTOL * abs(ui) + NEWTON_ATOL for d, ui in zip(du, u)):
             return [ui + d for ui, d in zip(u, du)], True
         lam, accepted, nt = 1.0, False, 0.0
         for _ls in range(40):

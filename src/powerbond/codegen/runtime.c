@@ -28,6 +28,7 @@
 #define PB_NEWTON_MAXIT 50
 #define PB_NEWTON_RTOL 1e-12
 #define PB_NEWTON_ATOL 1e-14
+#define PB_NEWTON_ROUNDING 1e-14
 
 static inline double pb_sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : v); }
 
@@ -204,6 +205,15 @@ static int pb_newton_damped(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
         double scale = 0.0;
         for (int i = 0; i < n * n; ++i) { double a = fabs(J[i]); if (a > scale) scale = a; }
         if (!isfinite(scale)) return 1;
+        /* rounding: every residual within PB_NEWTON_ROUNDING of the size of its terms J u. Converged then
+         * with this step: an unknown near zero beside large ones (a slipping clutch's hold beside a
+         * stuck one's) cannot meet RTOL |u| + ATOL, and the line search stalls on the rounding noise. */
+        int rounding = 1;
+        for (int i = 0; i < n && rounding; ++i) {
+            double terms = 0.0;
+            for (int j = 0; j < n; ++j) terms += fabs(J[i * n + j] * u[j]);
+            if (fabs(r[i]) > PB_NEWTON_ROUNDING * terms + PB_NEWTON_ATOL) rounding = 0;
+        }
         if (pb_lu(n, J, piv, 1e-13 * (scale > 0.0 ? scale : 1.0)) != 0) return 1;
         for (int i = 0; i < n; ++i) du[i] = -r[i];
         pb_lu_solve(n, J, piv, du);
@@ -212,7 +222,7 @@ static int pb_newton_damped(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
             if (!isfinite(du[i])) return 1;
             if (fabs(du[i]) > PB_NEWTON_RTOL * fabs(u[i]) + PB_NEWTON_ATOL) small = 0;
         }
-        if (small) { for (int i = 0; i < n; ++i) u[i] += du[i]; return 0; }
+        if (small || rounding) { for (int i = 0; i < n; ++i) u[i] += du[i]; return 0; }
         double lam = 1.0, nt = 0.0;
         int accepted = 0;
         for (int ls = 0; ls < 40; ++ls, lam *= 0.5) {
@@ -357,7 +367,10 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
         if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
         if ((rc = pb_rhs_impl(hi, x, p, k4, work))) return rc;
         for (int i = 0; i < PB_NXF; ++i) k4[i] = hi > lo ? gh * (k4[i] - k1[i]) / (hi - lo) : 0.0; /* gamma h df/dt */
-        if (!(fabs(h - held[0]) <= 1e-6 * h) || held[1] >= PB_ROS2_REUSE) {
+        /* the held LU serves a step of the same length to the rounding of the times only: the trial steps
+         * of an event's location, a hair apart, each take their own W (a W of a neighbour's length made
+         * the located state differ from the bracket's by 1e-6 of a step's change) */
+        if (!(fabs(h - held[0]) <= 1e-14 * fmax(1.0, fabs(tb))) || held[1] >= PB_ROS2_REUSE) {
             held[0] = 0.0;
             if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
             if ((rc = pb_w_lu(gh, A, piv))) return rc;
@@ -498,6 +511,20 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
         for (int i = 0; i < PB_NX; ++i) xa[i] = x[i];
         if ((rc = pb_step(method, a, tb, x, p, work, s, piv))) return rc;
         if ((rc = pb_events_impl(tb, x, p, gb, work))) return rc;
+        if (method == 2 && s[PB_SCRATCH_HELD + 1] > 1.0) {
+            /* a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), the
+             * one every trial step of pb_locate takes, so that the crossing is one of a continuous
+             * map of the time (a W-method's result depends on its W: a lock found by the held W
+             * and missed by the fresh one would lock a clutch still slipping) */
+            int any = 0;
+            for (int k = 0; k < PB_NEVENT && !any; ++k) any = pb_armed(k, g, gb);
+            if (any) {
+                pb_drop_jacobian(s);
+                for (int i = 0; i < PB_NX; ++i) x[i] = xa[i];
+                if ((rc = pb_step(method, a, tb, x, p, work, s, piv))) return rc;
+                if ((rc = pb_events_impl(tb, x, p, gb, work))) return rc;
+            }
+        }
         double t_hit = tb;
         for (int k = 0; k < PB_NEVENT; ++k) {
             if (!pb_armed(k, g, gb)) continue;

@@ -36,13 +36,20 @@ class SingularLoop(Exception):
 
 
 def _is_singular(jacobian: list[list[sympy.Expr]]) -> bool:
-    """The loop's Jacobian is singular at two random points (structurally singular)."""
+    """The loop's Jacobian is singular at every one of a few random points (structurally singular).
+    A stick–slip element's ``NAME.stuck`` is drawn as 0 or 1 at the later points: frictions that tie
+    a gear set up when all of them are stuck (five clutches on a 4-degree-of-freedom planetary) are
+    singular only in that mode, which a run meets as a named failure, not the model as a whole."""
     import numpy as np
 
     symbols = sorted({s for row in jacobian for d in row for s in d.free_symbols}, key=str)
+    modes = [s.name.endswith(".stuck") for s in symbols]
     rng = np.random.default_rng(20261213)
-    for _ in range(2):
-        point = {s: sympy.Float(float(v)) for s, v in zip(symbols, rng.uniform(0.6, 1.7, len(symbols)))}
+    for attempt in range(2 + 6 * any(modes)):
+        values = rng.uniform(0.6, 1.7, len(symbols))
+        if attempt >= 2:
+            values = np.where(modes, rng.integers(0, 2, len(symbols)), values)
+        point = {s: sympy.Float(float(v)) for s, v in zip(symbols, values)}
         try:
             matrix = np.array([[float(d.xreplace(point)) for d in row] for row in jacobian], dtype=float)
         except (TypeError, ValueError):

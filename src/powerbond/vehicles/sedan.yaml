@@ -51,4 +51,4 @@ bonds:
   - [tyre_left.road, front_axle]
   - [tyre_right.road, front_axle]
   - [front_axle, body.drive]
-simulation: {t_end: 30, method: ros2, dt: 0.005, output_dt: 0.1}
+simulation: {t_end: 30, method: ros2, dt: 0.01, output_dt: 0.1}   # ROS2 10 ms: fuel within 5e-5 of RK4 at 1 ms over UDDS, HWFET, US06 (docs/benchmarks-vehicle-methods.md)

@@ -1,7 +1,7 @@
-# The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.rail3.compliance, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, body.damper_f, body.damper_r, engine.fuel.rail1.compliance, final_drive.damping_left, final_drive.damping_right, final_drive.drag
+# The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.rail3.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, body.damper_f, body.damper_r, engine.fuel.rail1.compliance, final_drive.damping_right, final_drive.damping_left, final_drive.drag
 # Written by powerbond.reduction.vehicle.proper_vehicle_text (examples/vehicle_reduction.py); removal rules: docs/conventions.md §7.
 name: "sedan_proper"
-description: "The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.rail3.compliance, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, body.damper_f, body.damper_r, engine.fuel.rail1.compliance, final_drive.damping_left, final_drive.damping_right, final_drive.drag"
+description: "The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.rail3.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, body.damper_f, body.damper_r, engine.fuel.rail1.compliance, final_drive.damping_right, final_drive.damping_left, final_drive.drag"
 parameters:
   engine.V_d: "0.001998"
   engine.eta_v: "0.95"
@@ -200,6 +200,7 @@ parameters:
   final_drive.c_s: "30"
   final_drive.T_0: "1"
   final_drive.c_drag: "0.003"
+  final_drive.eta: "1"
   wheel_left.r_w: "0.305"
   wheel_left.J_w: "0.9"
   wheel_left.T_b_max: "1250"
@@ -229,11 +230,16 @@ parameters:
   body.A_f: "2.1"
   body.rho_a: "1.2"
   body.C_rr: "0.01"
+  body.rr_front: "0"
+  body.rr_rear: "1"
   body.s_nd: "0.42"
   body.g: "9.81"
   body.v_rr: "0.1"
   body.v_0: "0"
   body.m_eq: "body.m + body.J_nd / body.r_w**2"
+  body.F_0: "body.C_rr * body.m * body.g"
+  body.F_1: "0"
+  body.F_2: "0.5 * body.rho_a * body.C_d * body.A_f"
   body.L: "2.6"
   body.a: "body.s_nd * body.L"
   body.b: "body.L - body.a"
@@ -253,8 +259,9 @@ parameters:
   driver.TR_est: "1.2"
   driver.hold: "0.5"
   driver.m_eq: "body.m_eq"
-  driver.F_0: "body.C_rr * body.m * body.g"
-  driver.F_2: "0.5 * body.rho_a * body.C_d * body.A_f"
+  driver.F_0: "body.F_0"
+  driver.F_1: "body.F_1"
+  driver.F_2: "body.F_2"
   driver.R_FD: "final_drive.R_FD"
   driver.r_w: "wheel_left.r_w"
   driver.F_brake_max: "2 * wheel_left.T_b_max / wheel_left.r_w"
@@ -339,7 +346,8 @@ signals:
   gearbox.pedal_memory: {der: "(gearbox.throttle - gearbox.pedal_memory) / gearbox.tau_pedal", initial: "0"}
   gearbox.shift_pedal: "max(gearbox.throttle, gearbox.pedal_memory)"
   gearbox.ratio: "gearbox.ratio_from + (gearbox.ratio_to - gearbox.ratio_from) * clamp((t - gearbox.last_shift) / gearbox.t_shift, 0, 1)"
-  gearbox.lockup: "1 if gearbox.gear >= 3 and gearbox.vehicle_speed > gearbox.v_lockup and gearbox.throttle < 0.6 and t - gearbox.last_shift > gearbox.t_shift else 0"
+  gearbox.lockup: "gearbox.locking"
+  final_drive.input_torque: "0"
   wheel_left.brake: "driver.brake"
   wheel_right.brake: "driver.brake"
   tyre_left.vehicle_speed: "vehicle_speed"
@@ -360,7 +368,7 @@ signals:
   driver.ratio: "gearbox.ratio"
   driver.speed_error: "driver.v_ref - driver.vehicle_speed"
   driver.error_integral: {der: "0 if driver.throttle >= 1 and driver.speed_error > 0 or driver.brake >= 1 and driver.speed_error < 0 else driver.speed_error", initial: "0"}
-  driver.force_demand: "driver.m_eq * (driver.a_ref + driver.K_p * driver.speed_error + driver.K_i * driver.error_integral) + driver.F_0 * tanh(driver.v_ref / 0.1) + driver.F_2 * driver.v_ref * abs(driver.v_ref)"
+  driver.force_demand: "driver.m_eq * (driver.a_ref + driver.K_p * driver.speed_error + driver.K_i * driver.error_integral) + driver.F_0 * tanh(driver.v_ref / 0.1) + driver.F_1 * driver.v_ref + driver.F_2 * driver.v_ref * abs(driver.v_ref)"
   driver.throttle: "clamp(driver.force_demand / (driver.T_est * driver.TR_est * driver.ratio * driver.R_FD / driver.r_w), 0, 1)"
   driver.brake: "max(clamp(-driver.force_demand / driver.F_brake_max, 0, 1), driver.hold if driver.v_ref < 0.01 and driver.a_ref <= 0 else 0)"
 discrete:
@@ -369,9 +377,11 @@ discrete:
   engine.fuel.inj3.open: "0"
   engine.fuel.inj4.open: "0"
   gearbox.gear: "1"
+  gearbox.gear_from: "1"
   gearbox.ratio_from: "gearbox.r1"
   gearbox.ratio_to: "gearbox.r1"
   gearbox.last_shift: "-10"
+  gearbox.locking: "0"
 elements:
   front_axle: {type: "1"}
   engine.throttle_body.ambient: {type: "Se", effort: "engine.throttle_body.p_0"}
@@ -465,7 +475,7 @@ elements:
   tyre_right.rolling: {type: "1"}
   tyre_right.rolling_resistance: {type: "R", effort: "tyre_right.C_rr * tyre_right.normal_load * tanh(f / tyre_right.v_rr)"}
   body.contact: {type: "1"}
-  body.rolling_resistance: {type: "R", effort: "body.C_rr * body.rear_load * tanh(f / body.v_rr)"}
+  body.rolling_resistance: {type: "R", effort: "body.C_rr * (body.rr_front * body.front_load + body.rr_rear * body.rear_load) * tanh(f / body.v_rr)"}
   body.ground: {type: "0"}
   body.arm: {type: "TF", ratio: "1 / body.h"}
   body.chassis: {type: "1"}
@@ -604,6 +614,8 @@ events:
   engine.fuel.inj3.closing: {when: "sin(pi * (engine.fuel.inj3.crank - engine.fuel.inj3.theta_B - engine.fuel.inj3.theta_on / 2) / 360)", do: {engine.fuel.inj3.open: "0"}}
   engine.fuel.inj4.opening: {when: "sin(pi * (engine.fuel.inj4.crank - engine.fuel.inj4.theta_B + engine.fuel.inj4.theta_on / 2) / 360)", do: {engine.fuel.inj4.open: "1"}}
   engine.fuel.inj4.closing: {when: "sin(pi * (engine.fuel.inj4.crank - engine.fuel.inj4.theta_B - engine.fuel.inj4.theta_on / 2) / 360)", do: {engine.fuel.inj4.open: "0"}}
-  gearbox.upshift: {when: "min(gearbox.vehicle_speed - gearbox.up(gearbox.gear, gearbox.shift_pedal), t - gearbox.last_shift - gearbox.t_hold) > 0", if: "gearbox.gear < 4", do: {gearbox.gear: "gearbox.gear + 1", gearbox.ratio_from: "gearbox.ratio", gearbox.ratio_to: "gearbox.r2 if gearbox.gear == 1 else gearbox.r3 if gearbox.gear == 2 else gearbox.r4", gearbox.last_shift: "t"}}
-  gearbox.downshift: {when: "min(gearbox.down(gearbox.gear, gearbox.shift_pedal) - gearbox.vehicle_speed, t - gearbox.last_shift - gearbox.t_hold) > 0", if: "gearbox.gear > 1", do: {gearbox.gear: "gearbox.gear - 1", gearbox.ratio_from: "gearbox.ratio", gearbox.ratio_to: "gearbox.r1 if gearbox.gear == 2 else gearbox.r2 if gearbox.gear == 3 else gearbox.r3", gearbox.last_shift: "t"}}
+  gearbox.upshift: {when: "min(gearbox.vehicle_speed - gearbox.up(gearbox.gear, gearbox.shift_pedal), t - gearbox.last_shift - gearbox.t_hold) > 0", if: "gearbox.gear < 4", do: {gearbox.locking: "0", gearbox.gear_from: "gearbox.gear", gearbox.gear: "gearbox.gear + 1", gearbox.ratio_from: "gearbox.ratio", gearbox.ratio_to: "gearbox.r2 if gearbox.gear == 1 else gearbox.r3 if gearbox.gear == 2 else gearbox.r4", gearbox.last_shift: "t"}}
+  gearbox.downshift: {when: "min(gearbox.down(gearbox.gear, gearbox.shift_pedal) - gearbox.vehicle_speed, t - gearbox.last_shift - gearbox.t_hold) > 0", if: "gearbox.gear > 1", do: {gearbox.locking: "0", gearbox.gear_from: "gearbox.gear", gearbox.gear: "gearbox.gear - 1", gearbox.ratio_from: "gearbox.ratio", gearbox.ratio_to: "gearbox.r1 if gearbox.gear == 2 else gearbox.r2 if gearbox.gear == 3 else gearbox.r3", gearbox.last_shift: "t"}}
+  gearbox.lockup_apply: {when: "min(gearbox.gear - 2.5, gearbox.vehicle_speed - gearbox.v_lockup, 0.6 - gearbox.throttle, t - gearbox.last_shift - gearbox.t_shift) > 0", if: "gearbox.locking < 0.5", do: {gearbox.locking: "1"}}
+  gearbox.lockup_release: {when: "max(2.5 - gearbox.gear, gearbox.v_lockup - gearbox.vehicle_speed, gearbox.throttle - 0.6) > 0", if: "gearbox.locking > 0.5", do: {gearbox.locking: "0"}}
 simulation: {t_end: 30.0, dt: 0.001, method: "euler-si", output_dt: 0.1}

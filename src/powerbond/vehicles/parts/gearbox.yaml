@@ -31,21 +31,34 @@ signals:
   pedal_memory: {der: (throttle - pedal_memory)/tau_pedal}
   shift_pedal: max(throttle, pedal_memory)
   ratio: ratio_from + (ratio_to - ratio_from)*clamp((t - last_shift)/t_shift, 0, 1)   # the inertia phase
-  lockup: "1 if gear >= 3 and vehicle_speed > v_lockup and throttle < 0.6 and t - last_shift > t_shift else 0"   # the converter's lock-up command, released while shifting
+  lockup: locking   # the converter's lock-up command (0/1), changed only at events
 discrete:
   gear: 1
+  gear_from: 1      # the gear a shift starts from (the clutches of a planetary set, gearbox_planetary.yaml)
   ratio_from: r1    # the ratio a shift starts from
   ratio_to: r1      # and goes to
   last_shift: -10   # time of the last shift [s]
+  locking: 0        # 1 while the lock-up is applied: in 3rd and 4th above v_lockup below 0.6 pedal, out of a
+                    # shift; released at a shift or when any of these fails. Events, not a signal: a command
+                    # that jumped with the speed inside a step would switch the clutch's capacity between the
+                    # stages of a step, and a lock found there would hold a slip (2.2 rad/s on US06).
 events:
   upshift:            # fires when the speed is above up(gear, throttle) and t_hold has passed
     when: min(vehicle_speed - up(gear, shift_pedal), t - last_shift - t_hold) > 0
     if: gear < 4
-    do: {gear: gear + 1, ratio_from: ratio, ratio_to: "r2 if gear == 1 else (r3 if gear == 2 else r4)", last_shift: t}
+    do: {locking: 0, gear_from: gear, gear: gear + 1, ratio_from: ratio, ratio_to: "r2 if gear == 1 else (r3 if gear == 2 else r4)", last_shift: t}
   downshift:
     when: min(down(gear, shift_pedal) - vehicle_speed, t - last_shift - t_hold) > 0
     if: gear > 1
-    do: {gear: gear - 1, ratio_from: ratio, ratio_to: "r1 if gear == 2 else (r2 if gear == 3 else r3)", last_shift: t}
+    do: {locking: 0, gear_from: gear, gear: gear - 1, ratio_from: ratio, ratio_to: "r1 if gear == 2 else (r2 if gear == 3 else r3)", last_shift: t}
+  lockup_apply:
+    when: min(gear - 2.5, vehicle_speed - v_lockup, 0.6 - throttle, t - last_shift - t_shift) > 0
+    if: locking < 0.5
+    do: {locking: 1}
+  lockup_release:
+    when: max(2.5 - gear, v_lockup - vehicle_speed, throttle - 0.6) > 0
+    if: locking > 0.5
+    do: {locking: 0}
 elements:
   input_shaft:  {type: '1'}
   gears:  {type: MTF, ratio: 1/ratio}
