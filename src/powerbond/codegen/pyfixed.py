@@ -315,6 +315,7 @@ class _Events:
                 rc, gb = self.settle(t_hit, x, gb)
                 if rc:
                     return rc
+            if fired or t_hit < tb:  # time must advance past events, fired or not (runtime.c)
                 stalled = 0 if t_hit - a > EVENT_STALL * max(1.0, abs(t_hit)) else stalled + 1
                 if stalled > ZENO_LIMIT:
                     return ERR_ZENO

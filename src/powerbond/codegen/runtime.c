@@ -550,6 +550,10 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             pb_drop_jacobian(s);
             if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
             if ((rc = pb_settle(t_hit, x, p, work, gb, log))) return rc;
+        }
+        if (n_fired || t_hit < tb) {
+            /* time must advance past events, fired or not (a crossing located over and over whose
+             * final step does not cross would otherwise creep on by 1e-13 s a loop) */
             stalled = t_hit - a > PB_EVENT_STALL * fmax(1.0, fabs(t_hit)) ? 0 : stalled + 1;
             if (stalled > PB_ZENO_LIMIT) return PB_ERR_ZENO;
         }

@@ -1,0 +1,37 @@
+"""The control-oriented sedan (issue 20, seed 003): `sedan-planetary` loads, follows a piece of UDDS and
+closes its energy ledger over a tip-in/tip-out (docs/sedan-planetary.md). The shuffle's frequency and
+damping against a two-inertia estimate are not asserted yet: see that page ("Left out")."""
+
+import numpy as np
+import pytest
+
+from powerbond.vehicles.cycles import Cycle, load_cycle
+from powerbond.vehicles.ledger import ledger
+from powerbond.vehicles.run import VEHICLES, simulate_vehicle
+
+
+def tip_in_trace() -> Cycle:
+    """From rest to 6 m/s in 2nd, a 1.5 s tip-in at 1.2 m/s^2 from 10 s, then a tip-out to a cruise."""
+    t = np.array([0, 2, 8, 10, 11.5, 13])
+    v = np.array([0, 0, 6, 6, 7.8, 7.8])
+    grid = np.arange(0, 13.001, 0.1)
+    return Cycle("tip-in", grid, np.interp(grid, t, v))
+
+
+def test_sedan_planetary_is_built_in_and_follows_a_piece_of_udds():
+    assert VEHICLES["sedan-planetary"] == "sedan_planetary.yaml"
+    udds = load_cycle("udds")
+    keep = udds.time <= 30
+    model, result, summary = simulate_vehicle("sedan-planetary", Cycle("udds30", udds.time[keep], udds.speed[keep]))
+    assert summary.max_speed_error_mps < 1.0
+    assert abs(summary.energy_closure) < 1e-3
+
+
+def test_energy_ledger_closes_over_a_tip_in_and_tip_out():
+    model, result, summary = simulate_vehicle("sedan-planetary", tip_in_trace(), output_dt=0.01)
+    gear = np.asarray(result["gear"])
+    t = np.asarray(result.t)
+    assert gear[np.searchsorted(t, 10.0)] == 2                 # the tip-in is in 2nd
+    torque = np.asarray(result["half_shaft_torque"])
+    assert torque[(t > 10) & (t < 11.5)].max() > 2 * torque[np.searchsorted(t, 9.9)]   # the tip-in loads the shafts
+    assert abs(ledger(model, result).closure) < 1e-3
