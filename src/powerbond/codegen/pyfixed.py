@@ -259,26 +259,26 @@ class _Events:
             if not rc:
                 x[:] = xn
             return rc
+        def step_from(a, t, xa):
+            """x = one step from (a, xa) to t; returns (the event functions there, status)."""
+            rc, xn = _step(mod, method, a, t, xa, p, work, self.held)
+            if rc:
+                return None, rc
+            x[:] = xn
+            return mod.events_list(t, x, p, work)
+
         stalled = 0
         a = ta
         while a < tb:
             xa = list(x)
-            rc, xn = _step(mod, method, a, tb, x, p, work, self.held)
-            if rc:
-                return rc
-            x[:] = xn
-            gb, rc = mod.events_list(tb, x, p, work)
+            gb, rc = step_from(a, tb, xa)
             if rc:
                 return rc
             if method == 2 and self.held.age > 1 and any(self.armed(k, g, gb) for k in range(self.n)):
                 # a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), as
                 # every trial step of locate does (pb_advance in runtime.c)
                 self.held.drop()
-                rc, xn = _step(mod, method, a, tb, xa, p, work, self.held)
-                if rc:
-                    return rc
-                x[:] = xn
-                gb, rc = mod.events_list(tb, x, p, work)
+                gb, rc = step_from(a, tb, xa)
                 if rc:
                     return rc
             t_hit = tb
@@ -291,12 +291,7 @@ class _Events:
                 if tk < t_hit:
                     t_hit = tk
             if t_hit < tb:  # an event before tb: step again, to the crossing
-                x[:] = xa
-                rc, xn = _step(mod, method, a, t_hit, x, p, work, self.held)
-                if rc:
-                    return rc
-                x[:] = xn
-                gb, rc = mod.events_list(t_hit, x, p, work)
+                gb, rc = step_from(a, t_hit, xa)
                 if rc:
                     return rc
             fired = [k for k in range(self.n) if self.armed(k, g, gb) and gb[self.nea + k] != 0.0]

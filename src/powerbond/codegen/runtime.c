@@ -500,6 +500,15 @@ static int pb_locate(int method, int k, double a, const double *xa, double glo, 
     return 0;
 }
 
+/* x = one step of the method from (a, xa) to t; gb = the event functions there. */
+static int pb_step_from(int method, double a, double t, const double *xa, double *x, double *p, double *work,
+                        double *s, int *piv, double *gb) {
+    int rc;
+    for (int i = 0; i < PB_NX; ++i) x[i] = xa[i];
+    if ((rc = pb_step(method, a, t, x, p, work, s, piv))) return rc;
+    return pb_events_impl(t, x, p, gb, work);
+}
+
 /* Advance x from ta to tb, handling the events inside; g holds the event functions at (ta, x). */
 static int pb_advance(int method, double ta, double tb, double *x, double *p, double *work, double *s, int *piv,
                       double *g, pb_log *log) {
@@ -509,21 +518,16 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
     double a = ta;
     while (a < tb) {
         for (int i = 0; i < PB_NX; ++i) xa[i] = x[i];
-        if ((rc = pb_step(method, a, tb, x, p, work, s, piv))) return rc;
-        if ((rc = pb_events_impl(tb, x, p, gb, work))) return rc;
-        if (method == 2 && s[PB_SCRATCH_HELD + 1] > 1.0) {
+        if ((rc = pb_step_from(method, a, tb, xa, x, p, work, s, piv, gb))) return rc;
+        int any = 0;
+        for (int k = 0; k < PB_NEVENT && !any; ++k) any = pb_armed(k, g, gb);
+        if (any && method == 2 && s[PB_SCRATCH_HELD + 1] > 1.0) {
             /* a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), the
              * one every trial step of pb_locate takes, so that the crossing is one of a continuous
              * map of the time (a W-method's result depends on its W: a lock found by the held W
              * and missed by the fresh one would lock a clutch still slipping) */
-            int any = 0;
-            for (int k = 0; k < PB_NEVENT && !any; ++k) any = pb_armed(k, g, gb);
-            if (any) {
-                pb_drop_jacobian(s);
-                for (int i = 0; i < PB_NX; ++i) x[i] = xa[i];
-                if ((rc = pb_step(method, a, tb, x, p, work, s, piv))) return rc;
-                if ((rc = pb_events_impl(tb, x, p, gb, work))) return rc;
-            }
+            pb_drop_jacobian(s);
+            if ((rc = pb_step_from(method, a, tb, xa, x, p, work, s, piv, gb))) return rc;
         }
         double t_hit = tb;
         for (int k = 0; k < PB_NEVENT; ++k) {
@@ -532,11 +536,8 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             if ((rc = pb_locate(method, k, a, xa, g[k], tb, gb[k], p, work, s, piv, xt, gt, &tk))) return rc;
             if (tk < t_hit) t_hit = tk;
         }
-        if (t_hit < tb) {  /* an event before tb: step again, to the crossing */
-            for (int i = 0; i < PB_NX; ++i) x[i] = xa[i];
-            if ((rc = pb_step(method, a, t_hit, x, p, work, s, piv))) return rc;
-            if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
-        }
+        if (t_hit < tb)  /* an event before tb: step again, to the crossing */
+            if ((rc = pb_step_from(method, a, t_hit, xa, x, p, work, s, piv, gb))) return rc;
         int n_fired = 0;
         for (int k = 0; k < PB_NEVENT; ++k)
             if (pb_armed(k, g, gb) && gb[PB_NEA + k] != 0.0) fired[n_fired++] = k;
