@@ -203,6 +203,12 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
     if not write:
         return frame
     category, cycle, start, docs, figure = TESTS[test]
+    from powerbond.vehicles.epa_list import left_out
+
+    skipped = left_out(category)["why"].value_counts()
+    skipped_line = ("Tests left out as not the procedure a spec's vehicle runs (vehicles/epa_list.py `off_procedure`): "
+                    + "; ".join(f"{why} ({count})" for why, count in skipped.items()) + "."
+                    if len(skipped) else "")
     title = "HWFET" if test == "hwfe" else "FTP-75"
     plot(good, figure, test=title)
     docs.write_text("\n".join([
@@ -220,6 +226,7 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
         "median errors sum to zero on the *calibration* half (the makes whose hash is even, `benchmarks/epa_calibrate.py`); the "
         "*validation* half never entered it. The other defaults are documented in docs/vehicles.md. A run "
         "fails when it errs or leaves the trace by more than 2 mph for more than 2 s.",
+        *(["", skipped_line] if skipped_line else []),
         "",
         summary + ".",
         "",

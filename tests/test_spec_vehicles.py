@@ -10,7 +10,7 @@ import yaml
 
 import powerbond
 from powerbond.modelfile import loads_graph
-from powerbond.vehicles.epa_list import DRIVES, TRANSMISSIONS, city_rows, highway_rows, spec_of
+from powerbond.vehicles.epa_list import DRIVES, TRANSMISSIONS, city_rows, highway_rows, left_out, spec_of
 from powerbond.vehicles.run import simulate_vehicle
 
 MPH = 0.44704
@@ -192,3 +192,18 @@ def test_the_epa_extract_is_the_lists_rows():
     assert math.isclose(first["Test Veh Displacement (L)"], 2.487)
     assert not rows["Represented Test Veh Model"].str.contains("HYBRID", case=False).any()
     assert spec_of(first)["engine"]["max_power_kw"] == pytest.approx(203 * 0.7457, rel=1e-4)
+
+
+def test_the_benchmark_rows_leave_out_e85_and_cold_co_tests():
+    """The list's 2022 Ford Explorer 3.3 L ran its FTP on gasoline at 20.2 mpg and on E85 at 13.9; a
+    Lamborghini Aventador's Cold CO test (20 °F) is in the FTP category at 8.9 mpg. Neither the E85
+    nor the Cold CO test is a row the gasoline spec is judged against; both are listed as left out."""
+    explorer = city_rows()
+    explorer = explorer[(explorer["Represented Test Veh Model"] == "Explorer") & (explorer["Test Veh Displacement (L)"] == 3.3)]
+    assert explorer["RND_ADJ_FE"].tolist() == [20.2]
+    skipped = left_out("FTP")
+    e85 = skipped[(skipped["Represented Test Veh Model"] == "Explorer") & (skipped["RND_ADJ_FE"] == 13.9)]
+    assert e85["why"].str.contains("E85").all() and len(e85) == 1
+    assert (skipped["why"] == "Cold CO test (20 °F)").sum() == 7
+    assert not city_rows()["Test Procedure Description"].eq("Cold CO").any()
+    assert not highway_rows()["Test Fuel Type Description"].str.contains("E85").any()

@@ -8,7 +8,10 @@ and gear count, the axle ratio, the N/V ratio (engine rpm per mph in top gear) a
 Mapped: ``A``/``SA`` (automatic, semi-automatic) → automatic; ``AM``/``AMS`` (automated manual)
 → dct; ``M`` → manual; ``CVT``/``SCV`` → cvt; drive ``F`` → front, ``R`` and ``P`` (part-time
 four-wheel drive, tested on two) → rear, ``A`` and ``4`` → all; 1 hp = 0.745700 kW, 1 lb =
-0.45359237 kg. Hybrids are left out (:func:`is_hybrid`).
+0.45359237 kg. Hybrids are left out (:func:`is_hybrid`), and so are the tests that are not the
+procedure a spec sheet's vehicle runs (:func:`off_procedure`): a flex-fuel vehicle's tests on E85
+(the extract's fuel filter matched the "Gasoline" in "E85 (85% Ethanol 15% EPA Unleaded Gasoline)"),
+and the Cold CO tests (an FTP at 20 °F, −6.7 °C, in the list's FTP category).
 """
 
 from __future__ import annotations
@@ -26,6 +29,10 @@ DRIVES = {"F": "front", "R": "rear", "P": "rear", "A": "all", "4": "all"}
 #: that also ran a charge-depleting test, they are left out.
 HYBRID_NAMES = re.compile(r"hybrid|\bhev\b|phev|fhev|recharge|4xe|\bprime\b|prius|insight|energi|"
                           r"\b\d{2,3}e\b|\b\d{3}h\b|xdrive\d+e|sf90|plug-in", re.IGNORECASE)
+
+
+#: The certification fuels a spec sheet's gasoline engine burns (Tier 2 E0; Tier 3 E10, regular).
+CERTIFICATION_FUELS = ("Tier 2 Cert Gasoline", "Tier 3 E10 Premium Gasoline (9 RVP @Low Alt.)")
 
 
 def load_test_cars():
@@ -59,10 +66,31 @@ def city_rows(cars=None):
     return test_rows("FTP", cars)
 
 
+def off_procedure(row) -> str:
+    """Why a test is not the procedure a spec's vehicle runs ("" when it is): another fuel than a
+    certification gasoline, or the Cold CO test at 20 °F."""
+    if row["Test Fuel Type Description"] not in CERTIFICATION_FUELS:
+        return f"fuel {row['Test Fuel Type Description']}"
+    if row["Test Procedure Description"] == "Cold CO":
+        return "Cold CO test (20 °F)"
+    return ""
+
+
+def left_out(category: str, cars=None):
+    """The tests of ``category`` that :func:`test_rows` leaves out as :func:`off_procedure`, with a
+    column ``why``."""
+    cars = load_test_cars() if cars is None else cars
+    rows = cars[cars["Test Category"] == category]
+    why = rows.apply(off_procedure, axis=1)
+    return rows[why != ""].assign(why=why[why != ""])
+
+
 def test_rows(category: str, cars=None):
     """Tests of ``category`` (HWY, FTP) of gasoline, non-hybrid vehicles of a mapped transmission
-    type, with road-load coefficients."""
+    type, with road-load coefficients, on a certification fuel by the standard procedure
+    (:func:`off_procedure`)."""
     cars = load_test_cars() if cars is None else cars
+    cars = cars[cars.apply(off_procedure, axis=1) == ""]
     key = ["Test Vehicle ID", "Test Veh Configuration #"]
     city = cars[cars["Test Category"] == "FTP"].groupby(key)["RND_ADJ_FE"].mean()
     highway = cars[cars["Test Category"] == "HWY"].groupby(key)["RND_ADJ_FE"].mean()

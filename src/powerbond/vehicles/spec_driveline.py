@@ -21,7 +21,8 @@ terms, the CVT's ratio range and the torque converter's size (docs/vehicles.md "
 * **CVT**: the ratio range given, or from N/V (the overdrive ratio) and a spread of 6.5 (Jatco
   CVT8, Toyota K120: 6.5–7.5); engine targets w_low = max(1.6 w_idle, 1100 rpm), w_high = 0.92 w_P.
 * **Torque converter**: its capacity curve scaled so that it stalls at 2200 rpm (gasoline, 1900
-  diesel) against 85 % of the engine's maximum torque; the lock-up clutch 1.5 T_max.
+  diesel) against 85 % of the engine's maximum torque, or higher where its creep at idle would pass
+  0.25 g (:func:`converter_stall_speed`); the lock-up clutch 1.5 T_max.
 """
 
 from __future__ import annotations
@@ -142,8 +143,28 @@ def lockup_gear(gears: int) -> int:
     return 1 if gears <= 2 else 2 if gears == 3 else 3
 
 
-def converter_scale(*, fuel: str, max_torque: float, base_stall_capacity: float) -> float:
-    """The factor on the converter's capacity table that makes it stall at 2200 rpm (1900 diesel)
-    against 0.85 T_max: c(0) = 0.85 T_max / w_stall²."""
+#: The most an idling engine's converter creeps with, in first gear at a standstill, as a share of
+#: the weight [g] (docs/vehicles.md "Your own vehicle"): below the driver's hold at a stop
+#: (driver_pi.yaml, 0.5 of the 0.65 g full pedal), so a spec's car stands while the trace does.
+CREEP_LIMIT = 0.25
+G = 9.81   # [m/s²]
+
+
+def converter_stall_speed(*, fuel: str, max_torque: float, idle: float, stall_torque_ratio: float,
+                          first_ratio: float, final_drive: float, radius: float, mass: float) -> float:
+    """The speed [rad/s] the converter stalls at against 0.85 T_max: 2200 rpm (1900 diesel), raised
+    where the creep at idle would pass :data:`CREEP_LIMIT`. At a standstill the idling engine turns
+    the impeller at w_idle, c(0) w_idle² = 0.85 T_max (w_idle / w_stall)², and the wheels push with
+    F = TR(0) c(0) w_idle² r_1 R_FD / r_w [N]; F ≤ CREEP_LIMIT m g gives
+    w_stall ≥ w_idle sqrt(0.85 T_max TR(0) r_1 R_FD / (r_w CREEP_LIMIT m g)).
+    (A 1.6 t car with 250 N m and a 4.7:1 first at R_FD 2.8 creeps with 0.09 g at 2200 rpm; a
+    1600 N m, 2.2 t car on a 4.9:1 first at 3.64 with 0.66 g, which no brake pedal of a driver holds.)"""
     stall = (1900 if fuel == "diesel" else 2200) * RPM
-    return 0.85 * max_torque / stall ** 2 / base_stall_capacity
+    creep = 0.85 * max_torque * stall_torque_ratio * first_ratio * final_drive / radius
+    return max(stall, idle * math.sqrt(creep / (CREEP_LIMIT * mass * G)))
+
+
+def converter_scale(*, stall_speed: float, max_torque: float, base_stall_capacity: float) -> float:
+    """The factor on the converter's capacity table that makes it stall at ``stall_speed`` against
+    0.85 T_max: c(0) = 0.85 T_max / w_stall²."""
+    return 0.85 * max_torque / stall_speed ** 2 / base_stall_capacity

@@ -19,7 +19,7 @@ from . import spec_driveline as driveline
 from . import spec_engine as engines
 from .spec import Spec
 
-G = 9.81
+G = driveline.G
 LBF = 4.4482216152605
 #: Per transmission type: the coupling part, shift time, hold between shifts, spin loss, efficiency.
 TRANSMISSIONS = {
@@ -265,11 +265,16 @@ class _Design:
         converter = self.slots.setdefault("converter", Slot(f"lib:{coupling}"))
         if coupling == "torque_converter":
             curve = _part_table("torque_converter", "capacity")
-            scale = driveline.converter_scale(fuel=self.rating.fuel, max_torque=self.max_torque,
+            stall = driveline.converter_stall_speed(
+                fuel=self.rating.fuel, max_torque=self.max_torque, idle=self.rating.idle_speed,
+                stall_torque_ratio=_part_table("torque_converter", "torque_ratio")(0.0), first_ratio=self.first_ratio,
+                final_drive=final, radius=self.radius, mass=self.mass)
+            scale = driveline.converter_scale(stall_speed=stall, max_torque=self.max_torque,
                                               base_stall_capacity=curve(0.0))
             converter.tables.append(("capacity", _table1(curve.axes[0], np.array(curve.values) * scale),
                                      f"torque_converter.yaml's curve x {scale:.4f}: stalls at "
-                                     f"{1900 if self.rating.fuel == 'diesel' else 2200} rpm against 0.85 T_max"))
+                                     f"{stall / engines.RPM:.0f} rpm against 0.85 T_max (a creep of "
+                                     f"{driveline.CREEP_LIMIT:g} g at idle at most)"))
             converter.set("T_lu", 1.5 * self.max_torque, "lock-up clutch: 1.5 T_max [N m]")
             # capacity and inertias both grow as the diameter^5: the coupling's time constant stays
             converter.set("J_i", 0.05 * scale, "impeller 0.05 kg m^2 x the capacity's scale")
