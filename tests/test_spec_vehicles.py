@@ -207,3 +207,32 @@ def test_the_benchmark_rows_leave_out_e85_and_cold_co_tests():
     assert (skipped["why"] == "Cold CO test (20 °F)").sum() == 7
     assert not city_rows()["Test Procedure Description"].eq("Cold CO").any()
     assert not highway_rows()["Test Fuel Type Description"].str.contains("E85").any()
+
+
+@pytest.mark.slow
+def test_a_converter_matched_to_a_2175_nm_engine_lets_the_driver_hold_the_car_at_a_stop(folder):
+    """The list's Bugatti Chiron (1119 kW from 8.0 L, 2155 kg, 7 gears, R_FD 3.64). Stalling at
+    2200 rpm against 0.85 T_max, its converter would push with 0.87 g at idle in first gear, more
+    than the 0.5 of the 0.65 g pedal the driver holds at a stop: the car crept ahead of a standing
+    trace and failed the FTP. Matched to stall higher, the creep by hand from the written parameters,
+    F = TR(0) c(0) w_idle² r_1 R_FD / r_w, is 0.25 m g, and the car stands still while the trace does."""
+    from powerbond.vehicles.compose import spec_vehicle
+    from powerbond.vehicles.cycles import Cycle
+
+    rows = city_rows()
+    row = rows[rows["Represented Test Veh Model"] == "Bugatti Chiron"].iloc[0]
+    spec = spec_of(row)
+    path = folder / f"{spec['name']}.yaml"
+    path.write_text(yaml.safe_dump(spec), encoding="utf-8")
+    slots = yaml.safe_load(spec_vehicle(path).text)["submodels"]
+    capacity_at_stall = slots["converter"]["tables"]["capacity"]["values"][0]
+    first = slots["gearbox"]["tables"]["ratios"]["values"][0]
+    idle = slots["engine"]["parameters"]["w_idle"]
+    r_w, final = slots["wheel_left"]["parameters"]["r_w"], slots["final_drive"]["parameters"]["R_FD"]
+    creep = 2.0 * capacity_at_stall * idle ** 2 * first * final / r_w      # TR(0) = 2 (torque_converter.yaml)
+    assert creep == pytest.approx(0.25 * spec["mass_kg"] * 9.81, rel=1e-4)
+    full_torque = max(slots["engine"]["tables"]["full_load"]["values"])
+    assert math.sqrt(0.85 * full_torque / capacity_at_stall) / (2 * math.pi / 60) > 2200   # it stalls higher
+    standing = Cycle("standing", np.array([0.0, 20.0]), np.array([0.0, 0.0]))
+    _, result, _ = simulate_vehicle(str(path), standing, output_dt=0.05)
+    assert np.abs(np.asarray(result["vehicle_speed"])).max() < 0.02

@@ -157,8 +157,9 @@ def converter_stall_speed(*, fuel: str, max_torque: float, idle: float, stall_to
     the impeller at w_idle, c(0) w_idle² = 0.85 T_max (w_idle / w_stall)², and the wheels push with
     F = TR(0) c(0) w_idle² r_1 R_FD / r_w [N]; F ≤ CREEP_LIMIT m g gives
     w_stall ≥ w_idle sqrt(0.85 T_max TR(0) r_1 R_FD / (r_w CREEP_LIMIT m g)).
-    (A 1.6 t car with 250 N m and a 4.7:1 first at R_FD 2.8 creeps with 0.09 g at 2200 rpm; a
-    1600 N m, 2.2 t car on a 4.9:1 first at 3.64 with 0.66 g, which no brake pedal of a driver holds.)"""
+    (At 2200 rpm the EPA list's automatics and CVTs creep with 0.15 g at the median, 0.26 g at the
+    95th percentile; its Bugatti Chiron, 2175 N m and 2155 kg on a 4.89:1 first and R_FD 3.64, with
+    0.87 g, which the driver's brake pedal does not hold.)"""
     stall = (1900 if fuel == "diesel" else 2200) * RPM
     creep = 0.85 * max_torque * stall_torque_ratio * first_ratio * final_drive / radius
     return max(stall, idle * math.sqrt(creep / (CREEP_LIMIT * mass * G)))
