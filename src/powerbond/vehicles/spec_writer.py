@@ -286,6 +286,14 @@ class _Design:
             converter.set("w_full", 0.95 * w_0, "0.95 x the light-pedal landing speed [rad/s]")
             converter.set("interrupt", 1 if self.kind == "manual" else 0, "opens while shifting (manual)")
             converter.signals["shifting"] = "gearbox.shifting"
+            if self.kind == "dct":
+                stall = driveline.converter_stall_speed(
+                    fuel=self.rating.fuel, max_torque=self.max_torque, idle=self.rating.idle_speed,
+                    stall_torque_ratio=1.0, first_ratio=self.first_ratio, final_drive=final, radius=self.radius,
+                    mass=self.mass)
+                creep = 0.85 * self.max_torque * (self.rating.idle_speed / stall) ** 2
+                converter.set("T_creep", creep, "the idle load of a converter matched to the engine [N m]")
+                converter.signals["creep"] = "engine.running"
         self.final_drive = final
 
     # -- wheels, tyres, body ----------------------------------------------------------------------
