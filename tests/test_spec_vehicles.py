@@ -236,3 +236,34 @@ def test_a_converter_matched_to_a_2175_nm_engine_lets_the_driver_hold_the_car_at
     standing = Cycle("standing", np.array([0.0, 20.0]), np.array([0.0, 0.0]))
     _, result, _ = simulate_vehicle(str(path), standing, output_dt=0.05)
     assert np.abs(np.asarray(result["vehicle_speed"])).max() < 0.02
+
+
+@pytest.mark.slow
+def test_a_dual_clutch_creeps_at_a_stop_with_the_idle_load_of_a_matched_converter(folder):
+    """The list's Mini Cooper 2-door DCT (1.5 L, 100 kW, 7 gears) standing 20 s in drive, the
+    driver on the brake: its launch clutch slips at T_creep = 0.85 T_max (w_idle / w_stall)² with
+    w_stall 2200 rpm (its creep in first gear is under 0.25 g), by hand from the written full-load
+    curve; the clutch's loss, T e·f, is T_creep times the idling engine's speed; the engine burns
+    more than with the clutch open, and the car stands."""
+    from powerbond.vehicles.compose import spec_vehicle
+    from powerbond.vehicles.cycles import Cycle
+
+    rows = city_rows()
+    row = rows[(rows["Represented Test Veh Model"] == "COOPER HARDTOP 2 DOOR")
+               & (rows["Tested Transmission Type Code"] == "AMS")].iloc[0]
+    spec = spec_of(row)
+    path = folder / f"{spec['name']}.yaml"
+    path.write_text(yaml.safe_dump(spec), encoding="utf-8")
+    engine = yaml.safe_load(spec_vehicle(path).text)["submodels"]["engine"]
+    idle = engine["parameters"]["w_idle"]
+    creep = 0.85 * max(engine["tables"]["full_load"]["values"]) * (idle / (2200 * 2 * math.pi / 60)) ** 2
+    standing = Cycle("standing", np.array([0.0, 20.0]), np.array([0.0, 0.0]))
+    _, result, _ = simulate_vehicle(str(path), standing, output_dt=0.05)
+    late = np.asarray(result["t"]) > 10
+    torque, slip = np.asarray(result["converter.clutch.e"])[late], np.asarray(result["converter.clutch.f"])[late]
+    assert np.abs(torque) == pytest.approx(creep, rel=1e-6)
+    assert np.abs(slip) == pytest.approx(np.asarray(result["engine_speed"])[late], rel=1e-3)
+    assert np.abs(torque * slip).mean() == pytest.approx(creep * idle, rel=0.02)
+    assert np.abs(np.asarray(result["vehicle_speed"])).max() < 0.02
+    _, open_clutch, _ = simulate_vehicle(str(path), standing, output_dt=0.05, params={"converter.T_creep": 0.0})
+    assert np.asarray(result["fuel_rate"])[late].mean() > 1.1 * np.asarray(open_clutch["fuel_rate"])[late].mean()
