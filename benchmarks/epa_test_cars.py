@@ -67,6 +67,7 @@ def run_one(job):
         failed, longest = excursion_failed(np.asarray(result["t"]), result["vehicle_speed"], result["v_ref"])
         outcome.update(mpg=summary.mpg_us, closure=summary.energy_closure, failed=failed, longest_excursion=longest,
                        error="" if not failed else f"off the trace for {longest:.1f} s")
+        outcome.update({f"mpg {bag['name']}": bag["mpg"] for bag in summary.bags or ()})
     except ModelError as error:   # the row's data make no spec (an N/V of 4.2, an axle ratio of 0)
         outcome.update(mpg=float("nan"), closure=float("nan"), failed=False, refused=True,
                        longest_excursion=float("nan"), error=" ".join(str(error).split())[:200])
@@ -191,12 +192,14 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
                     f"{100 * r.relative:+.1f} % |" for r in worst.itertuples()]
     failed_lines = [f"- {r.make_model} ({r.type}, {r.drive}): {r.error}" for r in frame[frame["failed"]].itertuples()]
     refused_lines = [f"- {r.make_model}: {r.error}" for r in refused.itertuples()]
+    bag_lines = bag_table(rows, good) if test == "ftp" else []
     closure = good["closure"].abs()
     summary = (f"{len(frame)} cars in {elapsed:.0f} s on {workers} workers ({elapsed / max(len(frame), 1):.2f} s a car); "
                f"a spec to a compiled vehicle {cold:.2f} s cold, {warm:.2f} s with the structure compiled before; "
                f"energy closure at most {closure.max():.1e} (median {closure.median():.1e})")
     print(summary)
     print("\n".join(table))
+    print("\n".join(bag_lines))
     print("\n".join(worst_lines))
     print("\n".join(failed_lines[:30]))
     print("refused:", "\n".join(refused_lines))
@@ -204,6 +207,7 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
         return frame
     category, cycle, start, docs, figure = TESTS[test]
     from powerbond.vehicles.epa_list import left_out
+    from powerbond.vehicles.spec_engine import FUELS
 
     skipped = left_out(category)["why"].value_counts()
     skipped_line = ("Tests left out as not the procedure a spec's vehicle runs (vehicles/epa_list.py `off_procedure`): "
@@ -221,7 +225,7 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
         f"columns alone (vehicles/epa_list.py), driven through {title} as the EPA runs it from a {start} start "
         "(vehicles/procedures.py; RK4, 10 ms) and compared with the "
         "measured unadjusted fuel economy `RND_ADJ_FE`. Nothing is fitted per car. One global "
-        "default is calibrated: the gasoline engines' peak efficiency, 0.382 (less 8.5 % from 80 to 120 kW/L, an "
+        f"default is calibrated: the gasoline engines' peak efficiency, {FUELS['gasoline'].peak_efficiency:g} (less 8.5 % from 80 to 120 kW/L, an "
         "assumption: docs/vehicles.md), where the city (FTP-75, cold) and highway (HWFET after its warm-up) "
         "median errors sum to zero on the *calibration* half (the makes whose hash is even, `benchmarks/epa_calibrate.py`); the "
         "*validation* half never entered it. The other defaults are documented in docs/vehicles.md. A run "
@@ -232,6 +236,7 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
         "",
         *table,
         "",
+        *bag_lines,
         "The ten largest errors:",
         "",
         *worst_lines,
@@ -248,6 +253,26 @@ def report(rows, outcomes, *, elapsed, cold, warm, workers, write, sample, test=
         "",
     ]), encoding="utf-8")
     return frame
+
+
+def bag_table(rows, good) -> list[str]:
+    """Each FTP bag's mpg against the list's ``FE Bag 1..3`` (the same cars), and the cold start's
+    cost, bag 3 (hot) over bag 1 (cold) less one, measured and predicted."""
+    measured = rows.loc[rows.index[good["index"].to_numpy()], ["FE Bag 1", "FE Bag 2", "FE Bag 3"]].to_numpy()
+    predicted = good[["mpg bag 1", "mpg bag 2", "mpg bag 3"]].to_numpy()
+    both = np.isfinite(measured).all(axis=1) & np.isfinite(predicted).all(axis=1)
+    measured, predicted = measured[both], predicted[both]
+    lines = [f"Per bag, the {both.sum()} judged cars whose row gives its bags (`FE Bag 1..3`):", "",
+             "| | bag 1 (cold transient) | bag 2 (stabilised) | bag 3 (hot transient) | bag 3 / bag 1 − 1 (the cold start) |",
+             "|---|---|---|---|---|"]
+    error = predicted / measured - 1
+    cold_measured, cold_predicted = measured[:, 2] / measured[:, 0] - 1, predicted[:, 2] / predicted[:, 0] - 1
+    lines.append("| median error | " + " | ".join(f"{100 * np.median(error[:, k]):+.1f} %" for k in range(3))
+                 + f" | measured {100 * np.median(cold_measured):+.1f} %, predicted {100 * np.median(cold_predicted):+.1f} % |")
+    lines.append("| median abs. error | " + " | ".join(f"{100 * np.median(np.abs(error[:, k])):.1f} %" for k in range(3))
+                 + f" | 10th–90th percentile measured {100 * np.percentile(cold_measured, 10):+.1f} … "
+                 f"{100 * np.percentile(cold_measured, 90):+.1f} % |")
+    return lines + [""]
 
 
 def plot(good, path, *, test: str) -> None:
