@@ -5,6 +5,7 @@ compressor's flow into a speed-density port, the exhaust's flow through the turb
 wastegate, the shaft's powers) solved from the laws written here by ``scipy.optimize.fsolve``."""
 
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -13,32 +14,8 @@ from scipy.optimize import fsolve
 
 import powerbond
 
-PART = Path(__file__).resolve().parent.parent / "src" / "powerbond" / "vehicles" / "parts" / "turbocharger.yaml"
-R_AIR = 287.05
-
-
-def rig(folder: Path, *, exhaust_flow: float, wastegate: float = 0.0, port: float = 4.0e-7, p_boost: float = 101325.0,
-        p_exhaust: float = 104000.0, w_start: float = 2000.0, t_3: float = 1100.0) -> powerbond.Model:
-    """The turbocharger between a boost volume (3 L at 320 K) drained by a speed-density port
-    (W = c p) and an exhaust volume (2 L at T_3) fed a constant exhaust flow."""
-    text = f"""name: turbo_rig
-parameters: {{W_exh: {exhaust_flow!r}, T_3: {t_3!r}, V_b: 0.003, V_x: 0.002, T_b: 320, c_port: {port!r}, R_air: {R_AIR!r}}}
-submodels:
-  tc: {{file: {PART}, parameters: {{w_start: {w_start!r}}}, signals: {{exhaust_temperature: T_3, wastegate: {wastegate!r}}}}}
-elements:
-  boost: {{type: '0'}}
-  boost_air: {{type: C, stiffness: R_air*T_b/V_b, q0: {p_boost!r}*V_b/(R_air*T_b)}}
-  engine_port: {{type: R, flow: c_port*e}}
-  exhaust: {{type: '0'}}
-  exhaust_gas: {{type: C, stiffness: 287*T_3/V_x, q0: {p_exhaust!r}*V_x/(287*T_3)}}
-  exhaust_feed: {{type: Sf, flow: W_exh}}
-bonds: [[tc.compressor_outlet, boost], [boost, boost_air], [boost, engine_port], [exhaust_feed, exhaust],
-        [exhaust, exhaust_gas], [exhaust, tc.turbine_inlet]]
-simulation: {{t_end: 1}}
-"""
-    path = folder / "turbo_rig.yaml"
-    path.write_text(text, encoding="utf-8")
-    return powerbond.load(path)
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "examples"))
+from turbocharger_lag import PART, rig, rise_time, lag_runs  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -142,3 +119,13 @@ def test_the_shafts_energy_closes_through_a_spin_up(tmp_path, values):
     gained = 0.5 * values["J_tc"] * (w[-1] ** 2 - w[0] ** 2)
     assert np.trapezoid(net, t) == pytest.approx(gained, rel=2e-3)     # the trapezoid on 10 ms samples
     assert w[-1] > 5 * w[0]
+
+
+def test_the_turbo_lags_the_exhaust_and_the_wastegate_keeps_the_boost_down():
+    """examples/turbocharger_lag.py's step: the exhaust pressure follows the step within a tenth of a
+    second (its volume), the boost takes most of a second (the shaft's inertia: turbo lag), and a
+    half-open wastegate bypasses the turbine, so the shaft and the boost settle lower."""
+    runs = lag_runs()
+    for result in runs.values():
+        assert rise_time(result, "tc.turbine_ratio") < 0.1 < 0.3 < rise_time(result, "tc.compressor_ratio") < 2.0
+    assert float(runs[0.5]["tc.compressor_ratio"][-1]) < float(runs[0.0]["tc.compressor_ratio"][-1]) - 0.1
