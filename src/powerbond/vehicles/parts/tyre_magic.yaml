@@ -1,5 +1,5 @@
 # Tyre, longitudinal, with Pacejka's magic formula and first-order slip relaxation (seed 004's
-# tyre; seed 002's contact filtering), and rolling resistance.
+# tyre; no contact filtering: its road is flat), and rolling resistance.
 #   kappa' = x / sigma,   sigma dkappa'/dt = (v_rim - v) - |v| kappa'      (well behaved at v = 0)
 #   F_x = F_z D sin(C atan(B kappa' - E (B kappa' - atan(B kappa'))))
 #   F_rr = C_rr F_z tanh(v / v_rr)
