@@ -6,8 +6,9 @@
 #   (PR_c / a)^z + (W* / b)^z = 1,  PR_c = p_2 / p_0,  W* = W sqrt(T_0 / T_ref) / (p_0 / p_ref),
 #   N* = w sqrt(T_ref / T_0);  a = 1 + (a_ref - 1) (N*/N_ref)^2 (the zero-flow pressure ratio: the
 #   isentropic head grows as the blade speed squared), b = b_0 + (b_ref - b_0) N*/N_ref (the choke
-#   flow grows with the blade speed; b_0 passes through the wheel at rest). Beyond a (surge) it
-#   passes nothing: W = 0 (a recirculation valve downstream relieves it).
+#   flow grows with the blade speed; b_0 passes through the wheel at rest). The ellipse's slope is
+#   infinite at zero flow: below W*/b = phi_lin it continues along its tangent to zero flow, and
+#   beyond that (surge) the wheel passes nothing, W = 0 (the recirculation valve relieves it).
 #   eta_c = max(eta_c_max (1 - ((W*/b - phi_opt) / phi_width)^2), eta_c_min)
 #   P_c = W c_p T_0 (PR_c^((gamma - 1)/gamma) - 1) / eta_c [W],  T_2 = T_0 + P_c / (W c_p) [K]
 # Turbine, Stodola's law (seed 002):  W_t sqrt(T_3) / p_3 = K_t sqrt(1 - PR_t^-2),  PR_t = p_3 / p_4,
@@ -15,6 +16,9 @@
 #   P_t = eta_t W_t c_pe T_3 (1 - PR_t^(-(gamma_e - 1)/gamma_e)) [W]
 #   eta_t = max(eta_t_max (1 - ((BSR - BSR_opt) / BSR_opt)^2), 0),  BSR = w r_t / c_s,
 #   c_s = sqrt(2 c_pe T_3 (1 - PR_t^(-(gamma_e - 1)/gamma_e)))  (the blade speed ratio)
+# Recirculation (dump) valve: an orifice from the compressor's outlet back to its inlet, opened r
+# (0..1), W_r = r C_d A_r p_2 / sqrt(R T_2) Psi(p_0 / p_2) (Psi for air); it relieves a surge when
+# the throttle shuts on boost.
 # Wastegate: an orifice around the turbine opened u (0..1):
 #   W_wg = u C_d A_wg p_3 / sqrt(R_e T_3) Psi(PR_t)  (throttle_body.yaml's Psi, gamma_e; linear below PR_lin)
 # Shaft: J_tc dw/dt = P_t / w - P_c / w - b_tc w (the bearings' loss b_tc w^2 [W]); the two
@@ -22,7 +26,8 @@
 # The air and exhaust paths are pseudo-bond graphs (effort pressure [Pa], flow mass flow [kg/s]);
 # the shaft is a true bond graph (torque [N m], speed [rad/s]): P_t and P_c are its sources.
 # Ports: compressor_outlet, turbine_inlet (gas). Signal inputs: exhaust_temperature T_3 [K],
-# wastegate u (0..1). Outputs (signals): speed, the flows, powers, efficiencies, T_2.
+# wastegate u (0..1), recirculation r (0..1). Outputs (signals): speed, the flows, powers,
+# efficiencies, T_2.
 name: turbocharger
 parameters:
   p_0: 101325       # compressor inlet (ambient, after the air filter) [Pa]
@@ -37,6 +42,9 @@ parameters:
   b_0: 0.03         # corrected choke flow of the wheel at rest [kg/s]
   b_ref: 0.30       # corrected choke flow at N_ref [kg/s]
   z: 2.5            # the ellipse's exponent
+  phi_lin: 0.05     # below this W*/b the ellipse continues along its tangent to zero flow
+  x_lin: (1 - phi_lin**z)**(1/z)                  # PR_c / a there
+  slope_lin: x_lin**(z - 1)*phi_lin**(1 - z)      # -d(W*/b)/d(PR_c/a) there
   eta_c_max: 0.74   # best compressor efficiency
   phi_opt: 0.65     # W*/b of the best efficiency
   phi_width: 0.6    # W*/b off the best where the efficiency falls to zero (before eta_c_min)
@@ -45,15 +53,20 @@ parameters:
   c_pe: 1150        # exhaust gas [J/(kg K)]
   gamma_e: 1.33
   R_e: 287.0        # exhaust gas [J/(kg K)]
+  R_air: 287.05     # air [J/(kg K)]
   eta_t_max: 0.70   # best turbine efficiency
   BSR_opt: 0.65     # blade speed ratio of the best efficiency
   r_t: 0.021        # turbine wheel tip radius [m]
   CdA_wg: 2.0e-4    # wastegate discharge coefficient x port area, fully open [m^2]
+  CdA_r: 3.0e-4     # recirculation valve, fully open [m^2]
   PR_lin: 1.005     # below this turbine pressure ratio the flows are linear in p_3 - p_4
   J_tc: 2.5e-5      # shaft, both wheels [kg m^2]
   b_tc: 3.0e-7      # bearing friction [N m s/rad] (120 W at N_ref)
   w_min: 200        # the wheels' torques divide by max(w, w_min) [rad/s]
   w_start: 2000     # shaft speed at t = 0 [rad/s]
+  pr_crit_air: (2/(gamma + 1))**(gamma/(gamma - 1))
+  psi_choked_air: sqrt(gamma)*(2/(gamma + 1))**((gamma + 1)/(2*(gamma - 1)))
+  psi_lin_air: sqrt(2*gamma/(gamma - 1)*(PR_lin**(-2/gamma) - PR_lin**(-(gamma + 1)/gamma)))/(PR_lin - 1)
   pr_crit: (2/(gamma_e + 1))**(gamma_e/(gamma_e - 1))
   psi_choked: sqrt(gamma_e)*(2/(gamma_e + 1))**((gamma_e + 1)/(2*(gamma_e - 1)))
   stodola_lin: sqrt(1 - PR_lin**-2)/(PR_lin - 1)
@@ -61,11 +74,13 @@ parameters:
 signals:
   exhaust_temperature: 900
   wastegate: 0
+  recirculation: 0
   speed: rotor.f                                                    # w [rad/s]
   corrected_speed: speed*sqrt(T_ref/T_0)                            # N* [rad/s]
   zero_flow_ratio: 1 + (a_ref - 1)*(corrected_speed/N_ref)**2       # a
   choke_flow: b_0 + (b_ref - b_0)*abs(corrected_speed)/N_ref        # b [kg/s]
   compressor_ratio: (p_0 - compressor.e)/p_0                        # PR_c = p_2/p_0
+  recirculation_flow: recirculation_valve.f                         # W_r [kg/s]
   compressor_flow: compressor.f                                     # W [kg/s]
   flow_share: compressor_flow*sqrt(T_0/T_ref)/(p_0/p_ref)/choke_flow  # W*/b
   compressor_efficiency: max(eta_c_max*(1 - ((flow_share - phi_opt)/phi_width)**2), eta_c_min)
@@ -83,10 +98,21 @@ signals:
 elements:
   ambient_in:   {type: Se, effort: p_0}
   compressor_stage: {type: '1'}
+  outlet:       {type: '0'}
+  recirculation_path: {type: '1'}
+  recirculation_valve:
+    type: R
+    flow: >-
+      clamp(recirculation, 0, 1)*CdA_r*(p_0 + e)/sqrt(R_air*compressor_outlet_temperature)*(psi_lin_air*e/p_0 if (p_0 + e)/p_0 <= PR_lin
+      else psi_choked_air if p_0/(p_0 + e) <= pr_crit_air
+      else sqrt(2*gamma/(gamma - 1)*max((p_0/(p_0 + e))**(2/gamma) - (p_0/(p_0 + e))**((gamma + 1)/gamma), 0)))
+  ambient_back: {type: Se, effort: p_0}
   compressor:
     type: R
     flow: >-
-      choke_flow*(p_0/p_ref)*sqrt(T_ref/T_0)*max(1 - min(max((p_0 - e)/p_0, 0)/zero_flow_ratio, 1)**z, 0)**(1/z)
+      choke_flow*(p_0/p_ref)*sqrt(T_ref/T_0)*((1 - max((p_0 - e)/p_0, 0)**z/zero_flow_ratio**z)**(1/z)
+      if max((p_0 - e)/p_0, 0)/zero_flow_ratio <= x_lin
+      else max(phi_lin - slope_lin*(max((p_0 - e)/p_0, 0)/zero_flow_ratio - x_lin), 0))
   exhaust_in:   {type: '0'}
   turbine_stage: {type: '1'}
   turbine:
@@ -111,6 +137,10 @@ elements:
 bonds:
   - [ambient_in, compressor_stage]
   - [compressor_stage, compressor]
+  - [compressor_stage, outlet]
+  - [outlet, recirculation_path]
+  - [recirculation_path, recirculation_valve]
+  - [recirculation_path, ambient_back]
   - [exhaust_in, turbine_stage]
   - [turbine_stage, turbine]
   - [turbine_stage, exhaust_out]
@@ -123,6 +153,6 @@ bonds:
   - [rotor, compressor_wheel]
   - [rotor, bearing]
 ports:
-  compressor_outlet: {element: compressor_stage, domain: gas}
+  compressor_outlet: {element: outlet, domain: gas}
   turbine_inlet:     {element: exhaust_in, domain: gas}
 simulation: {t_end: 1}
