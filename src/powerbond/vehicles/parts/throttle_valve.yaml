@@ -3,8 +3,8 @@
 # volume's pressure p_u and temperature T_u instead of the ambient,
 #   m_th = sign(p_u - p_d) C_d A(psi) p_hi / sqrt(R T_u) Psi(p_lo / p_hi)
 # (Psi and A(psi) as throttle_body.yaml; p_hi, p_lo the higher and the lower of the two pressures),
-# linear in p_u - p_d below p_hi / p_lo = PR_lin: Psi's slope is infinite at zero flow, which a
-# wide-open throttle with boost sits next to. Signal inputs: throttle (0..1), bypass (idle air
+# and Psi(1/PR_lin) (PR - 1)/(PR_lin - 1) below PR = p_hi / p_lo = PR_lin: Psi's slope is infinite at
+# zero flow, which a wide-open throttle with boost sits next to. Signal inputs: throttle (0..1), bypass (idle air
 # area [m^2]), upstream_pressure p_u [Pa], upstream_temperature T_u [K].
 name: throttle_valve
 parameters:
@@ -15,7 +15,7 @@ parameters:
   A_leak: 2.0e-6    # leakage past the closed plate [m^2]
   R_air: 287.05     # [J/(kg K)]
   gamma: 1.4
-  PR_lin: 1.005     # below this pressure ratio the flow is linear in p_u - p_d
+  PR_lin: 1.005     # below this pressure ratio the flow goes as p_hi (PR - 1)
   psi_max: acos(a*cos(psi_0)) - 1.0e-6
   pr_crit: (2/(gamma + 1))**(gamma/(gamma - 1))
   psi_choked: sqrt(gamma)*(2/(gamma + 1))**((gamma + 1)/(2*(gamma - 1)))

@@ -12,7 +12,8 @@
 #   eta_c = max(eta_c_max (1 - ((W*/b - phi_opt) / phi_width)^2), eta_c_min)
 #   P_c = W c_p T_0 (PR_c^((gamma - 1)/gamma) - 1) / eta_c [W],  T_2 = T_0 + P_c / (W c_p) [K]
 # Turbine, Stodola's law (seed 002):  W_t sqrt(T_3) / p_3 = K_t sqrt(1 - PR_t^-2),  PR_t = p_3 / p_4,
-#   linear in p_3 - p_4 below PR_lin (a laminar limit: the law's slope is infinite at zero flow)
+#   and K_t p_3 / sqrt(T_3) sqrt(1 - PR_lin^-2) (PR_t - 1)/(PR_lin - 1) below PR_lin (the law's slope is
+#   infinite at zero flow)
 #   P_t = eta_t W_t c_pe T_3 (1 - PR_t^(-(gamma_e - 1)/gamma_e)) [W]
 #   eta_t = max(eta_t_max (1 - ((BSR - BSR_opt) / BSR_opt)^2), 0),  BSR = w r_t / c_s,
 #   c_s = sqrt(2 c_pe T_3 (1 - PR_t^(-(gamma_e - 1)/gamma_e)))  (the blade speed ratio)
@@ -20,7 +21,7 @@
 # (0..1), W_r = r C_d A_r p_2 / sqrt(R T_2) Psi(p_0 / p_2) (Psi for air); it relieves a surge when
 # the throttle shuts on boost.
 # Wastegate: an orifice around the turbine opened u (0..1):
-#   W_wg = u C_d A_wg p_3 / sqrt(R_e T_3) Psi(PR_t)  (throttle_body.yaml's Psi, gamma_e; linear below PR_lin)
+#   W_wg = u C_d A_wg p_3 / sqrt(R_e T_3) Psi(PR_t)  (throttle_body.yaml's Psi, gamma_e; as Stodola's below PR_lin)
 # Shaft: J_tc dw/dt = P_t / w - P_c / w - b_tc w (the bearings' loss b_tc w^2 [W]); the two
 # wheels' torques divide by max(w, w_min).
 # The air and exhaust paths are pseudo-bond graphs (effort pressure [Pa], flow mass flow [kg/s]);
@@ -59,7 +60,7 @@ parameters:
   r_t: 0.021        # turbine wheel tip radius [m]
   CdA_wg: 2.0e-4    # wastegate discharge coefficient x port area, fully open [m^2]
   CdA_r: 3.0e-4     # recirculation valve, fully open [m^2]
-  PR_lin: 1.005     # below this turbine pressure ratio the flows are linear in p_3 - p_4
+  PR_lin: 1.005     # below this pressure ratio the flows go as p_hi (PR - 1)
   J_tc: 2.5e-5      # shaft, both wheels [kg m^2]
   b_tc: 3.0e-7      # bearing friction [N m s/rad] (120 W at N_ref)
   w_min: 200        # the wheels' torques divide by max(w, w_min) [rad/s]
