@@ -1,0 +1,64 @@
+"""The city-against-highway spread of the EPA benchmark, car by car: each test vehicle's FTP-75
+error less its HWFET error (the two `--csv` files of benchmarks/epa_test_cars.py), its median by
+quartile of the list's columns and by transmission type and drive. A spread with no pattern is
+scatter; one that follows a column points at a law.
+
+    python benchmarks/epa_test_cars.py --csv hwfe.csv
+    python benchmarks/epa_test_cars.py --test ftp --csv ftp.csv
+    python benchmarks/epa_spread.py ftp.csv hwfe.csv
+"""
+
+from __future__ import annotations
+
+import argparse
+
+COLUMNS = {"N/V Ratio": "N/V [rpm/mph]", "Equivalent Test Weight (lbs.)": "test weight [lb]",
+           "Rated Horsepower": "rated power [hp]", "Test Veh Displacement (L)": "displacement [L]",
+           "# of Gears": "gears"}
+KEY = ["Test Vehicle ID", "Test Veh Configuration #"]
+
+
+def spread(city_csv: str, highway_csv: str):
+    """One row per test vehicle with both tests: its median city and highway errors and their difference."""
+    import pandas as pd
+
+    from powerbond.vehicles.epa_list import city_rows, highway_rows
+
+    parts = []
+    for path, rows, name in ((city_csv, city_rows(), "city"), (highway_csv, highway_rows(), "highway")):
+        outcome = pd.read_csv(path)
+        outcome = outcome[~outcome["failed"] & ~outcome["refused"]]
+        listed = rows.reset_index(drop=True)
+        outcome = outcome.join(listed[KEY + list(COLUMNS)], on="index")
+        columns = {name: ("relative", "median")}
+        if name == "city":
+            columns.update({column: (column, "first") for column in COLUMNS},
+                           type=("type", "first"), drive=("drive", "first"))
+        parts.append(outcome.groupby(KEY).agg(**columns))
+    both = parts[0].join(parts[1], how="inner").dropna(subset=["city", "highway"])
+    return both.assign(spread=both["city"] - both["highway"])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("city_csv")
+    parser.add_argument("highway_csv")
+    options = parser.parse_args()
+    import pandas as pd
+
+    both = spread(options.city_csv, options.highway_csv)
+    print(f"{len(both)} test vehicles with both tests: median spread (city error - highway error) "
+          f"{100 * both['spread'].median():+.1f} %")
+    for column, label in COLUMNS.items():
+        quartiles = pd.qcut(both[column], 4, duplicates="drop")
+        medians = both.groupby(quartiles, observed=True)["spread"].median()
+        print(f"by {label} quartile: " + ", ".join(f"{interval.left:g}–{interval.right:g}: {100 * value:+.1f} %"
+                                                  for interval, value in medians.items()))
+    for column in ("type", "drive"):
+        medians = both.groupby(column)["spread"].agg(["median", "size"])
+        print(f"by {column}: " + ", ".join(f"{name} {100 * row['median']:+.1f} % ({int(row['size'])})"
+                                          for name, row in medians.iterrows()))
+
+
+if __name__ == "__main__":
+    main()
