@@ -99,3 +99,24 @@ simulation: {{t_end: 1}}
     result = powerbond.load(path).simulate(8.0, method="ros2", dt=1e-3, output_dt=0.5)
     assert last(result, "engine.w") == pytest.approx(83.8, rel=5e-3)
     assert last(result, "engine.boost_pressure") < 1.05 * 101325
+
+
+def test_the_rev_limiter_holds_a_free_engine_at_full_pedal(tmp_path):
+    """Pedal down with nothing on the crank (a simulator's driver in neutral): the fuel is cut above
+    7200 rpm and given back below 7000, so the engine runs between the two and burns nothing while cut."""
+    text = f"""name: revving
+submodels:
+  engine: {{file: {PARTS / 'engine_turbo.yaml'}, signals: {{throttle: "0 if t < 1 else 1"}}}}
+elements:
+  nothing: {{type: Se, effort: 0}}
+bonds: [[engine.shaft, nothing]]
+simulation: {{t_end: 1}}
+"""
+    path = tmp_path / "revving.yaml"
+    path.write_text(text, encoding="utf-8")
+    result = powerbond.load(path).simulate(6.0, method="ros2", dt=1e-3, output_dt=0.002)
+    t, w = np.asarray(result["t"]), np.asarray(result["engine.w"])
+    late = t > 3.0
+    assert w.max() < 7250 * RPM
+    assert w[late].min() > 6950 * RPM
+    assert np.asarray(result["engine.fuel_rate"])[late].min() == 0.0

@@ -33,3 +33,36 @@ def test_the_launch_idles_builds_boost_and_reaches_200_kmh(launch):
     assert engine.max() < 7100 * RPM and summary.shifts >= 3        # shifts up at 6900 rpm
     assert summary.top_speed_mps * 3.6 > 200                         # seed 002: "up to a speed of 200 km/h"
     assert abs(summary.energy_closure) < 1e-3
+
+
+@pytest.mark.slow
+def test_hatch_turbo_as_a_simulators_fmu_runs_in_fmpy_as_its_stepper(tmp_path):
+    """`powerbond export fmu hatch-turbo` (the simulator's pedals and lever in; euler-si at seed 002's
+    1.25 ms): fmpy finds no problem; a full-pedal pull in first gear from 1 s gives the stepper's
+    speed and boost to 1e-9, and the boost has built past 1.3 bar by 4 s."""
+    fmpy = pytest.importorskip("fmpy")
+    from click.testing import CliRunner
+    from fmpy.validation import validate_fmu
+
+    from powerbond.cli import main
+    from powerbond.vehicles.run import vehicle_path
+    from powerbond.vehicles.simulator import simulator_vehicle
+
+    dt, n = 1.25e-3, 3200
+    out = tmp_path / "hatch.fmu"
+    outcome = CliRunner().invoke(main, ["export", "fmu", "hatch-turbo", "--out", str(out), "--dt", str(dt),
+                                        "--method", "euler-si"])
+    assert outcome.exit_code == 0, outcome.output
+    assert validate_fmu(str(out)) == []
+    pedal = lambda k: 0.0 if k < 800 else 1.0          # noqa: E731
+    rows = []
+    for k in range(n + 1):
+        rows += [(k * dt, 0.0), (k * dt, 1.0)] if k == 800 else [(k * dt, pedal(k))]
+    signal = np.array(rows, dtype=[("time", float), ("throttle_pedal", float)])
+    result = fmpy.simulate_fmu(str(out), stop_time=n * dt, step_size=dt, input=signal,
+                               output=["vehicle_speed", "boost_pressure"])
+    stepper = simulator_vehicle(vehicle_path("hatch-turbo")).stepper(dt=dt, method="euler-si")
+    native = [stepper.step({"throttle_pedal": pedal(k)}) for k in range(n)]
+    assert result["vehicle_speed"][-1] == pytest.approx(native[-1]["vehicle_speed"], rel=1e-9)
+    assert result["boost_pressure"][-1] == pytest.approx(native[-1]["boost_pressure"], rel=1e-9)
+    assert native[-1]["boost_pressure"] > 1.3e5 and native[-1]["vehicle_speed"] > 5.0

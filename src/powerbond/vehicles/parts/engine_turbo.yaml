@@ -12,6 +12,8 @@
 #              u = clamp(1/2 - k_wg (p_b* - p_b) - k_wg_i ∫(p_b* - p_b) dt, 0, 1) (anti-windup)
 #   recirculation valve: open r = clamp((p_b - p_m - dp_r) / dp_r, 0, 1) when the throttle shuts on boost
 #   idle       engine.yaml's PI on the bypass air
+#   rev limiter the fuel cut above w_limit, back below w_limit - dw_limit (an event; the cylinders
+#              then take in air and burn nothing)
 # Signal input: throttle (0..1, the pedal; the plate follows it). Outputs (signals): w [rad/s],
 # manifold_pressure, boost_pressure, exhaust_pressure [Pa], turbo_speed [rad/s], air_rate,
 # fuel_rate [kg/s], fuel_used [kg], exhaust_temperature [K], wastegate (0..1).
@@ -39,6 +41,8 @@ parameters:
   T_x: 1000         # exhaust manifold gas, for its gas law [K]
   K_t: 2.5e-5       # the turbine's Stodola constant [kg/s sqrt(K)/Pa]
   CdA_wg: 1.2e-3    # wastegate fully open [m^2]
+  w_limit: 754.0    # the rev limiter cuts the fuel above 7200 rpm [rad/s]
+  dw_limit: 21.0    # and gives it back 200 rpm lower [rad/s]
 tables:   # the boost target at full pedal over the engine speed [Pa]: flat to 4500 rpm, then rising
           # so the torque holds to the rated speed (calibrated to seed 002's 225 N m and 160 kW)
   boost_max: {x: [0, 471.2, 733.0], values: [149000, 149000, 160000]}
@@ -72,8 +76,15 @@ submodels:
                             upstream_pressure: boost_pressure, upstream_temperature: cooler.temperature}}
   manifold:      {file: intake_manifold.yaml, parameters: {V_m: V_m, T_m: T_m}}
   core:          {file: cylinders.yaml, parameters: {V_d: V_d, eta_v: eta_v, J_e: J_e, Q_LHV: Q_LHV},
-                  signals: {manifold_temperature: manifold.temperature}}
+                  signals: {manifold_temperature: manifold.temperature,
+                            fuel_supply: "core.filling_valves.f/core.AFR*(1 - limited)"}}
   exhaust_manifold: {file: intake_manifold.yaml, parameters: {V_m: V_x, T_m: T_x, p_start: p_4}}
+discrete:
+  limited: 0
+events:
+  limit:   {when: w - w_limit, if: limited < 0.5, do: {limited: 1}}
+  limit_at_start: {when: 0.001 - t, direction: falling, if: w > w_limit, do: {limited: 1}}
+  unlimit: {when: w_limit - dw_limit - w, if: limited > 0.5, do: {limited: 0}}
 elements:
   cylinder_exhaust: {type: Sf, flow: air_rate + fuel_rate}       # [kg/s] into the exhaust manifold
   crankshaft:   {type: '1'}
