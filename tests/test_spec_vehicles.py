@@ -239,12 +239,12 @@ def test_a_converter_matched_to_a_2175_nm_engine_lets_the_driver_hold_the_car_at
 
 
 @pytest.mark.slow
-def test_a_dual_clutch_creeps_at_a_stop_with_the_idle_load_of_a_matched_converter(folder):
-    """The list's Mini Cooper 2-door DCT (1.5 L, 100 kW, 7 gears) standing 20 s in drive, the
-    driver on the brake: its launch clutch slips at T_creep = 0.85 T_max (w_idle / w_stall)² with
-    w_stall 2200 rpm (its creep in first gear is under 0.25 g), by hand from the written full-load
-    curve; the clutch's loss, T e·f, is T_creep times the idling engine's speed; the engine burns
-    more than with the clutch open, and the car stands."""
+def test_a_dual_clutch_creeps_off_when_the_brake_is_released_and_stands_open_while_it_is_held(folder):
+    """The list's Mini Cooper 2-door DCT (1.5 L, 100 kW, 7 gears). Brake held on a standing trace:
+    the launch clutch is open, the engine burns what it burns with no creep at all. Brake and pedal
+    released (the driver's hold and gains at 0): the clutch slips at T_creep = 0.85 T_max
+    (w_idle / w_stall)², w_stall 2200 rpm (its creep is under 0.25 g), by hand from the written
+    full-load curve, its loss T_creep times the slip, and the car creeps off."""
     from powerbond.vehicles.compose import spec_vehicle
     from powerbond.vehicles.cycles import Cycle
 
@@ -258,12 +258,15 @@ def test_a_dual_clutch_creeps_at_a_stop_with_the_idle_load_of_a_matched_converte
     idle = engine["parameters"]["w_idle"]
     creep = 0.85 * max(engine["tables"]["full_load"]["values"]) * (idle / (2200 * 2 * math.pi / 60)) ** 2
     standing = Cycle("standing", np.array([0.0, 20.0]), np.array([0.0, 0.0]))
-    _, result, _ = simulate_vehicle(str(path), standing, output_dt=0.05)
-    late = np.asarray(result["t"]) > 10
-    torque, slip = np.asarray(result["converter.clutch.e"])[late], np.asarray(result["converter.clutch.f"])[late]
+    _, held, _ = simulate_vehicle(str(path), standing, output_dt=0.05)
+    _, no_creep, _ = simulate_vehicle(str(path), standing, output_dt=0.05, params={"converter.T_creep": 0.0})
+    assert np.asarray(held["fuel_used"])[-1] == pytest.approx(np.asarray(no_creep["fuel_used"])[-1], rel=1e-9)
+    assert np.abs(np.asarray(held["vehicle_speed"])).max() < 0.02
+    _, released, _ = simulate_vehicle(str(path), standing, output_dt=0.05,
+                                      params={"driver.hold": 0.0, "driver.K_p": 0.0, "driver.K_i": 0.0})
+    t = np.asarray(released["t"])
+    early = (t > 1.0) & (t < 2.5)                                   # the idling engine settled under it
+    torque, slip = np.asarray(released["converter.clutch.e"])[early], np.asarray(released["converter.clutch.f"])[early]
+    assert np.abs(slip).min() > 1.0                                  # slipping
     assert np.abs(torque) == pytest.approx(creep, rel=1e-6)
-    assert np.abs(slip) == pytest.approx(np.asarray(result["engine_speed"])[late], rel=1e-3)
-    assert np.abs(torque * slip).mean() == pytest.approx(creep * idle, rel=0.02)
-    assert np.abs(np.asarray(result["vehicle_speed"])).max() < 0.02
-    _, open_clutch, _ = simulate_vehicle(str(path), standing, output_dt=0.05, params={"converter.T_creep": 0.0})
-    assert np.asarray(result["fuel_rate"])[late].mean() > 1.1 * np.asarray(open_clutch["fuel_rate"])[late].mean()
+    assert np.asarray(released["vehicle_speed"])[-1] > 0.3

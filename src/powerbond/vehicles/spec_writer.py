@@ -293,7 +293,9 @@ class _Design:
                     mass=self.mass)
                 creep = 0.85 * self.max_torque * (self.rating.idle_speed / stall) ** 2
                 converter.set("T_creep", creep, "the idle load of a converter matched to the engine [N m]")
-                converter.signals["creep"] = "engine.running"
+                converter.set("w_creep", 0.85 * self.rating.idle_speed, "lets go below 0.85 idle [rad/s]")
+                converter.set("dw_creep", 0.1 * self.rating.idle_speed, "over 0.1 idle more [rad/s]")
+                converter.signals["creep"] = "engine.running*clamp(1 - driver.brake/0.05, 0, 1)"
         self.final_drive = final
 
     # -- wheels, tyres, body ----------------------------------------------------------------------
