@@ -292,7 +292,7 @@ class _Design:
                     stall_torque_ratio=1.0, first_ratio=self.first_ratio, final_drive=final, radius=self.radius,
                     mass=self.mass)
                 creep = 0.85 * self.max_torque * (self.rating.idle_speed / stall) ** 2
-                converter.set("T_creep", creep, "the idle load of a converter matched to the engine [N m]")
+                converter.set("T_creep", creep, "a matched converter's torque at idle: its creep [N m]")
                 converter.set("w_creep", 0.85 * self.rating.idle_speed, "lets go below 0.85 idle [rad/s]")
                 converter.set("dw_creep", 0.1 * self.rating.idle_speed, "over 0.1 idle more [rad/s]")
                 converter.signals["creep"] = "engine.running*clamp(1 - driver.brake/0.05, 0, 1)"

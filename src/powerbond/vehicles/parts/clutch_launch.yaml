@@ -11,9 +11,10 @@
 # released (`creep` 1; a vehicle gives it running x (1 - brake / 0.05), clamped): the car creeps off
 # as on a torque converter when the driver lets go of the brake, and stands with the clutch open
 # while the brake is held. It lets go as the engine is pulled below w_creep (the controller's
-# anti-stall: a creeping car that slows further does not drag its engine down with it). `interrupt: 1` opens it while the gearbox
-# shifts (a manual's torque interruption); a dual clutch hands the torque over (interrupt 0).
-# Signal inputs: shifting (0/1, from the gearbox), creep (0/1: the engine runs).
+# anti-stall: a creeping car that slows further does not drag its engine down with it).
+# `interrupt: 1` opens it while the gearbox shifts (a manual's torque interruption); a dual clutch
+# hands the torque over (interrupt 0).
+# Signal inputs: shifting (0/1, from the gearbox), creep (0..1: the engine runs, the brake released).
 name: clutch_launch
 parameters:
   J_i: 0.08         # flywheel side (clutch housing, pressure plate) [kg m^2]
