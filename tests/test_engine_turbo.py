@@ -84,19 +84,24 @@ def test_a_tip_in_shows_turbo_lag_against_the_naturally_aspirated_engine():
     assert last(turbo, "brake.e") > 1.2 * last(natural, "brake.e")
 
 
-def test_it_idles_at_its_target_unloaded(tmp_path):
-    """Pedal released, nothing on the crank: the idle controller holds 800 rpm."""
-    text = f"""name: idling
+def free_engine(folder: Path, throttle: str) -> powerbond.Model:
+    """The engine with nothing on its crank (a zero torque), the pedal ``throttle`` (an expression of t)."""
+    text = f"""name: free_engine
 submodels:
-  engine: {{file: {PARTS / 'engine_turbo.yaml'}, signals: {{throttle: 0}}}}
+  engine: {{file: {PARTS / 'engine_turbo.yaml'}, signals: {{throttle: "{throttle}"}}}}
 elements:
   nothing: {{type: Se, effort: 0}}
 bonds: [[engine.shaft, nothing]]
 simulation: {{t_end: 1}}
 """
-    path = tmp_path / "idle.yaml"
+    path = folder / "free_engine.yaml"
     path.write_text(text, encoding="utf-8")
-    result = powerbond.load(path).simulate(8.0, method="ros2", dt=1e-3, output_dt=0.5)
+    return powerbond.load(path)
+
+
+def test_it_idles_at_its_target_unloaded(tmp_path):
+    """Pedal released, nothing on the crank: the idle controller holds 800 rpm."""
+    result = free_engine(tmp_path, "0").simulate(8.0, method="ros2", dt=1e-3, output_dt=0.5)
     assert last(result, "engine.w") == pytest.approx(83.8, rel=5e-3)
     assert last(result, "engine.boost_pressure") < 1.05 * 101325
 
@@ -104,17 +109,7 @@ simulation: {{t_end: 1}}
 def test_the_rev_limiter_holds_a_free_engine_at_full_pedal(tmp_path):
     """Pedal down with nothing on the crank (a simulator's driver in neutral): the fuel is cut above
     7200 rpm and given back below 7000, so the engine runs between the two and burns nothing while cut."""
-    text = f"""name: revving
-submodels:
-  engine: {{file: {PARTS / 'engine_turbo.yaml'}, signals: {{throttle: "0 if t < 1 else 1"}}}}
-elements:
-  nothing: {{type: Se, effort: 0}}
-bonds: [[engine.shaft, nothing]]
-simulation: {{t_end: 1}}
-"""
-    path = tmp_path / "revving.yaml"
-    path.write_text(text, encoding="utf-8")
-    result = powerbond.load(path).simulate(6.0, method="ros2", dt=1e-3, output_dt=0.002)
+    result = free_engine(tmp_path, "0 if t < 1 else 1").simulate(6.0, method="ros2", dt=1e-3, output_dt=0.002)
     t, w = np.asarray(result["t"]), np.asarray(result["engine.w"])
     late = t > 3.0
     assert w.max() < 7250 * RPM

@@ -4,7 +4,6 @@ against the single-track (bicycle) model written here: the steady yaw rate at lo
 acceleration against r/delta = u / (L + K_us u²), K_us = (m/L)(b/C_f − a/C_r), and a small step
 steer against the linear bicycle with the same relaxation solved by scipy."""
 
-import math
 from pathlib import Path
 
 import numpy as np
