@@ -66,14 +66,12 @@ def city_rows(cars=None):
     return test_rows("FTP", cars)
 
 
-def off_procedure(row) -> str:
-    """Why a test is not the procedure a spec's vehicle runs ("" when it is): another fuel than a
-    certification gasoline, or the Cold CO test at 20 °F."""
-    if row["Test Fuel Type Description"] not in CERTIFICATION_FUELS:
-        return f"fuel {row['Test Fuel Type Description']}"
-    if row["Test Procedure Description"] == "Cold CO":
-        return "Cold CO test (20 °F)"
-    return ""
+def off_procedure(cars):
+    """Why each test is not the procedure a spec's vehicle runs, a string Series ("" where it is):
+    another fuel than a certification gasoline, or the Cold CO test at 20 °F."""
+    fuel = cars["Test Fuel Type Description"]
+    why = ("fuel " + fuel).where(~fuel.isin(CERTIFICATION_FUELS), "")
+    return why.mask((why == "") & (cars["Test Procedure Description"] == "Cold CO"), "Cold CO test (20 °F)")
 
 
 def left_out(category: str, cars=None):
@@ -81,7 +79,7 @@ def left_out(category: str, cars=None):
     column ``why``."""
     cars = load_test_cars() if cars is None else cars
     rows = cars[cars["Test Category"] == category]
-    why = rows.apply(off_procedure, axis=1)
+    why = off_procedure(rows)
     return rows[why != ""].assign(why=why[why != ""])
 
 
@@ -90,7 +88,7 @@ def test_rows(category: str, cars=None):
     type, with road-load coefficients, on a certification fuel by the standard procedure
     (:func:`off_procedure`)."""
     cars = load_test_cars() if cars is None else cars
-    cars = cars[cars.apply(off_procedure, axis=1) == ""]
+    cars = cars[off_procedure(cars) == ""]
     key = ["Test Vehicle ID", "Test Veh Configuration #"]
     city = cars[cars["Test Category"] == "FTP"].groupby(key)["RND_ADJ_FE"].mean()
     highway = cars[cars["Test Category"] == "HWY"].groupby(key)["RND_ADJ_FE"].mean()

@@ -264,10 +264,11 @@ class _Design:
             gearbox.set("J_out", 0.05, "output shaft and the propeller shaft [kg m^2]")
         converter = self.slots.setdefault("converter", Slot(f"lib:{coupling}"))
         if coupling == "torque_converter":
-            curve = _part_table("torque_converter", "capacity")
+            tables = _part_tables("torque_converter")
+            curve = tables["capacity"]
             stall = driveline.converter_stall_speed(
                 fuel=self.rating.fuel, max_torque=self.max_torque, idle=self.rating.idle_speed,
-                stall_torque_ratio=_part_table("torque_converter", "torque_ratio")(0.0), first_ratio=self.first_ratio,
+                stall_torque_ratio=tables["torque_ratio"](0.0), first_ratio=self.first_ratio,
                 final_drive=final, radius=self.radius, mass=self.mass)
             scale = driveline.converter_scale(stall_speed=stall, max_torque=self.max_torque,
                                               base_stall_capacity=curve(0.0))
@@ -397,13 +398,13 @@ class _Design:
         return render(self)
 
 
-def _part_table(part: str, name: str):
-    """A table of a library part, as its file gives it."""
+def _part_tables(part: str) -> dict:
+    """The tables of a library part, as its file gives them, by name."""
     from powerbond.modelfile import load_graph
     from powerbond.modelfile.submodel_sections import library_path
 
     graph, _ = load_graph(library_path(f"lib:{part}"))
-    return graph.tables[name]
+    return graph.tables
 
 
 def _base_slot(tree: dict, slot: str, fallback: str) -> tuple[str, dict]:
