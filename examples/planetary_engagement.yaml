@@ -4,6 +4,7 @@
 # from t_engage the forward and low/reverse clutches ramp to line pressure over t_ramp (1st gear),
 # the turbine stops and the converter stalls against the wheels, held by the brakes at the ends of
 # the half shafts with their lash (final_drive_backlash.yaml). docs/control-oriented.md §15.
+# The lash is one element at the carrier (the seed's single backlash element).
 #   stall: T_t = TR(0) c(0) w_i^2 = 2 x 4e-3 x 80^2 = 51.2 N m; each half shaft (1 + h) R_FD / 2 of it
 name: planetary_engagement
 parameters:
@@ -35,7 +36,7 @@ bonds:
   - [final_drive.left, wheel_left]
   - [final_drive.right, wheel_right]
 signals:
-  shaft_torque: final_drive.shaft_left.e + final_drive.damping_left.e   # the left half shaft's torque [N m]
-  shaft_spring_torque: final_drive.shaft_left.e                        # its spring's part (0 in the play)
+  shaft_torque: final_drive.axle_torque/2       # the left half shaft's torque [N m] (the open differential's half)
+  shaft_spring_torque: final_drive.lash.e/2     # its spring's part (0 in the play)
   turbine_speed: gearbox.input_speed            # [rad/s]
 simulation: {t_end: 2.5, method: rk4, dt: 1.0e-4, output_dt: 1.0e-3}

@@ -15,12 +15,12 @@ How the run is held:
   `lockup`) applied in 2nd after t_lock and never released. The converter is the vehicle's own
   torque_converter_dynamic.yaml; its lock-up clutch (stick-slip, T_lu = 300 N m) holds.
 
-The linearised model: Model.linearize takes every friction element as slipping, so the run's model
-linearised would come apart at its held clutches (lock-up, forward clutch, 2-4 band). It is taken of
-the same vehicle with those holds made rigid: examples/data/torque_converter_locked_rigid.yaml and
-gearbox_planetary_2nd_rigid.yaml (the same inertias, the ratio of 2nd; the engine block on its mounts
-left out), at the states the run has at the operating point (the lash closed: both shafts twisted
-past alpha_b).
+The linearised model: the run's own, linearised at its states and discrete variables (the lash
+closed: the shafts twisted past alpha_b); Model.linearize finds the held clutches (lock-up, forward
+clutch, 2-4 band: slip zero, hold within capacity) and makes them rigid. Cross-checked against the
+same vehicle with those holds built as rigid parts, examples/data/torque_converter_locked_rigid.yaml
+and gearbox_planetary_2nd_rigid.yaml (the same inertias, the ratio of 2nd; the engine block on its
+mounts left out).
 """
 
 from __future__ import annotations
@@ -144,16 +144,21 @@ def linear_model():
     return load_vehicle(vehicle_path(VEHICLE), RIGID, open_loop=True)
 
 
-def shuffle_mode(model, result, at_time: float, params: dict | None = None):
-    """The linearised model's shuffle mode at the run's states at ``at_time``: the complex mode with
-    the largest participation of the half shafts' twists, and the operating point."""
+def shuffle_mode(model, result, at_time: float, params: dict | None = None, *, t: float | None = None,
+                 discrete: bool = True):
+    """The linearised model's shuffle mode at the run's states and discrete variables at
+    ``at_time``: the complex mode with the largest participation of the shafts' twist, and the
+    operating point. The frictions' modes are not given: Model.linearize finds them (held where the
+    slip is zero and the hold within capacity). ``t``: the time the linear model's inputs are read
+    at (default ``at_time``); ``discrete`` False: the discrete variables at their initial values."""
     names = model.equations().state_names
     i = int(np.searchsorted(np.asarray(result.t), at_time))
     point = {name: float(np.asarray(result[name])[i]) for name in names}
-    # t = 0: the pedal input of the linearised model is its default profile's; the pedal only drives
-    # the throttle lag's rate (the plate's angle is a state, set by `point`), so A does not see it.
-    found = [m for m in modes(model.linearize(at=point, t=0.0, params=params)) if m.eigenvalue.imag > 0]
-    twist = lambda m: sum(share for name, share in m.participation if name.startswith("final_drive.shaft_"))
+    if discrete:
+        point.update({name: float(np.asarray(result[name])[i]) for name in model.graph.discrete})
+    time = float(np.asarray(result.t)[i]) if t is None else t
+    found = [m for m in modes(model.linearize(at=point, t=time, params=params)) if m.eigenvalue.imag > 0]
+    twist = lambda m: sum(share for name, share in m.participation if name == "final_drive.lash.q")
     return max(found, key=twist), point
 
 
@@ -164,9 +169,11 @@ def measure(output_dt: float = OUTPUT_DT) -> dict:
     values = model.parameter_values()
     estimate = two_inertia(values)
     ring = ringing(t, result["half_shaft_torque"])
-    linear = linear_model()
     points = {"cruise": T_TIP - 0.1, "tip-in": T_TIP + 0.6}
-    found = {name: shuffle_mode(linear, result, when) for name, when in points.items()}
+    found = {name: shuffle_mode(model, result, when, {"gearbox.t_lock": T_LOCK}) for name, when in points.items()}
+    # the cross-check: the same car with the held clutches made rigid parts (t = 0: the pedal only
+    # drives the throttle lag's rate, the plate's angle is a state set by the point, so A does not see it)
+    rigid = {name: shuffle_mode(linear_model(), result, when, t=0.0, discrete=False)[0] for name, when in points.items()}
     tyres = {}
     for name, when in points.items():
         i = int(np.searchsorted(t, when))
@@ -175,7 +182,7 @@ def measure(output_dt: float = OUTPUT_DT) -> dict:
         tyres[name].update(v=v, v_r=v_r, force=float(result["tyre_left.force"][i]),
                            torque=float(result["half_shaft_torque"][i]), w=float(result["engine_speed"][i]))
     return {"model": model, "result": result, "summary": summary, "values": values, "estimate": estimate,
-            "ringing": ring, "modes": {name: mode for name, (mode, _) in found.items()}, "tyres": tyres,
+            "ringing": ring, "modes": {name: mode for name, (mode, _) in found.items()}, "rigid": rigid, "tyres": tyres,
             "points": points}
 
 
@@ -241,11 +248,13 @@ def report(numbers: dict) -> str:
     lines.append(f"  damped frequency {ring['f_damped']:.3f} Hz, log decrement {ring['decrement']:.3f}, "
                  f"zeta {ring['zeta']:.3f}, natural frequency {ring['f_natural']:.3f} Hz")
     for name, mode in numbers["modes"].items():
+        rigid = numbers["rigid"][name]
         lines.append(f"linearised at {name} (t = {numbers['points'][name]:g} s): {mode.frequency_hz:.3f} Hz "
-                     f"(damped {mode.eigenvalue.imag / (2 * math.pi):.3f} Hz), zeta {mode.damping_ratio:.3f}")
-    contacts = sum(1 for when, name in result.events if when > T_OUT and ".contact_" in name)
-    lines.append(f"at the end ({t[-1]:.2f} s): shafts {float(result['final_drive.shaft_left.q'][-1]):+.4f}, "
-                 f"{float(result['final_drive.shaft_right.q'][-1]):+.4f} rad (alpha_b "
+                     f"(damped {mode.eigenvalue.imag / (2 * math.pi):.3f} Hz), zeta {mode.damping_ratio:.3f}; "
+                     f"with the holds as rigid parts {rigid.frequency_hz:.3f} Hz, zeta {rigid.damping_ratio:.3f}")
+    play = np.abs(np.asarray(result["final_drive.lash.q"])) - numbers["values"]["final_drive.alpha_b"]
+    contacts = int(np.count_nonzero(np.diff(np.sign(play[t > T_OUT])) > 0))
+    lines.append(f"at the end ({t[-1]:.2f} s): the shafts' twist {float(result['final_drive.lash.q'][-1]):+.4f} rad (alpha_b "
                  f"{numbers['values']['final_drive.alpha_b']:g}), {float(result['half_shaft_torque'][-1]):.0f} N m; "
                  f"{contacts} lash contacts after the tip-out")
     return "\n".join(lines)
@@ -255,18 +264,18 @@ def sensitivity(numbers: dict) -> str:
     """What moves the linearised shuffle mode: the mode at the states of the ringing's extrema (the
     operating point swings with it), without the shafts' damping (c_s 30 -> 0.01 N m s/rad: zero makes
     the open differential's massless side gears singular) and with tyres ten times stiffer (sigma_0 x 10)."""
-    linear, result = linear_model(), numbers["result"]
+    linear, result, held = numbers["model"], numbers["result"], {"gearbox.t_lock": T_LOCK}
     damped = lambda m: f"{m.frequency_hz:.3f} Hz (damped {m.eigenvalue.imag / (2 * math.pi):.3f}), zeta {m.damping_ratio:.3f}"
     lines = []
     for when, amplitude in numbers["ringing"]["extrema"]:
         i = int(np.searchsorted(np.asarray(result.t), when))
-        mode, _ = shuffle_mode(linear, result, float(result.t[i]))
+        mode, _ = shuffle_mode(linear, result, float(result.t[i]), held)
         lines.append(f"linearised at the extremum {amplitude:+.0f} N m (t = {float(result.t[i]):.3f} s, "
                      f"{float(result['half_shaft_torque'][i]):.0f} N m): {damped(mode)}")
     stiff = {f"tyre_{side}.sigma_0": 10 * numbers["values"][f"tyre_{side}.sigma_0"] for side in ("left", "right")}
     for name, when in numbers["points"].items():
         for what, params in (("c_s = 0.01", {"final_drive.c_s": 0.01}), ("sigma_0 x 10", stiff)):
-            mode, _ = shuffle_mode(linear, result, when, params)
+            mode, _ = shuffle_mode(linear, result, when, {**held, **params})
             lines.append(f"linearised at {name} with {what}: {damped(mode)}")
     return "\n".join(lines)
 

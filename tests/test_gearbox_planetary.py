@@ -143,7 +143,8 @@ def test_engagement_holds_the_converters_stall_torque_and_the_lash_unloads_the_s
     in_play = after & (np.asarray(runs[0.015]["shaft_spring_torque"]) == 0.0)
     assert in_play.sum() >= 10                                 # at least 10 ms in the free play
     assert np.abs(lash[in_play]).max() < 5.0                   # only the splines' oil film (c_free) there
-    assert len(runs[0.015].event_times("final_drive.contact_left")) >= 2
+    play = np.abs(np.asarray(runs[0.015]["final_drive.lash.q"])) - 0.015
+    assert np.count_nonzero(np.diff(np.sign(play[after])) != 0) >= 2   # out of contact and back in
     assert stiff[after].min() < -20.0 and lash[after].min() > 0.5 * stiff[after].min()   # less reversal: the play unloads
 
 

@@ -52,8 +52,7 @@ def test_the_run_is_held_in_2nd_with_the_converter_locked_and_the_lash_closed(sh
     alpha_b = numbers["values"]["final_drive.alpha_b"]
     for when in numbers["points"].values():                   # the linearisation's operating points
         i = int(np.searchsorted(t, when))
-        for side in ("left", "right"):
-            assert float(result[f"final_drive.shaft_{side}.q"][i]) > alpha_b
+        assert float(result["final_drive.lash.q"][i]) > alpha_b
 
 
 def test_ringing_frequency_against_the_two_inertia_estimate_and_the_linear_mode(shuffle):
@@ -72,6 +71,18 @@ def test_ringing_damping_against_the_linear_mode(shuffle):
     assert mode.damping_ratio > 0
     assert abs(ring["zeta"] / mode.damping_ratio - 1) < 0.20
     assert ring["zeta"] > numbers["estimate"]["zeta_shaft"]   # more than the shafts' own damping
+
+
+def test_the_held_clutches_found_by_linearize_against_rigid_parts(shuffle):
+    """The run's own model linearised with its frictions' modes found at the point (held where the
+    slip is zero and the hold within capacity) against the same car built with those holds as rigid
+    parts (examples/data/*_rigid.yaml): a separate construction of the locked driveline. They differ
+    by the engine block on its mounts, which the rigid gearbox leaves out."""
+    _, numbers = shuffle
+    for name, mode in numbers["modes"].items():
+        rigid = numbers["rigid"][name]
+        assert mode.frequency_hz == pytest.approx(rigid.frequency_hz, rel=5e-3), name
+        assert mode.damping_ratio == pytest.approx(rigid.damping_ratio, rel=1e-2), name
 
 
 def test_energy_ledger_closes_over_the_run(shuffle):

@@ -348,8 +348,12 @@ class Model:
                       success=run.success, message=run.message, signal_names=tuple(signals), events=run.events)
 
     def linearize(self, *, params: dict[str, float] | None = None, at: dict[str, float] | None = None, t: float = 0.0):
-        """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``);
-        discrete variables at their initial values, friction elements slipping."""
+        """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``).
+        ``at`` may also set discrete variables (``{"clutch.stuck": 1}``); the others are at their
+        initial values, and each friction element not set takes the mode a run starting there
+        would give it: stuck where its slip is zero (|f| <= 1e-9) and its hold within capacity,
+        else slipping (:mod:`powerbond.simulation.operating_point`), so a held clutch is rigid
+        in the linear model."""
         from powerbond.equations.linearize import linearize
 
         if not _finite(t):
@@ -358,12 +362,26 @@ class Model:
         values = self.runtime_values(parameters)
         names = self.equations().state_names
         x = self.initial_state(names, values)
+        discrete = [name for name in values if name not in parameters]   # the discrete variables, frictions' too
         for name, value in (at or {}).items():
-            if name not in names:
-                raise ModelError(Problem(f"no such state (states: {', '.join(names)})", f"operating point '{name}'"))
+            if name not in names and name not in discrete:
+                raise ModelError(Problem(f"no such state or discrete variable (states: {', '.join(names)})",
+                                         f"operating point '{name}'"))
             if not _finite(value):
                 raise ModelError(Problem(f"must be a finite number, not {value!r}", f"operating point '{name}'"))
-            x[names.index(name)] = float(value)
+            if name in names:
+                x[names.index(name)] = float(value)
+            else:
+                values[name] = float(value)
+        frictions = [name for name, element in self.graph.elements.items() if is_friction(element)]
+        if frictions:
+            from .operating_point import friction_modes
+
+            system = self.compiled()
+            p = self.runtime_parameters(system, parameters)
+            for name in discrete:
+                p[system.parameter_names.index(name)] = values[name]
+            values.update(friction_modes(system, p, float(t), x, frictions, set(at or ())))
         try:
             linear = linearize(self.equations(), values, x, time=float(t),
                                tables={**self.graph.tables, **self.graph.inputs})

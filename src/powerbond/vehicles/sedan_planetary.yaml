@@ -13,7 +13,8 @@
 #   gearbox      parts/gearbox_planetary.yaml (two planetary sets, five stick-slip clutches and bands,
 #                the engine block on its mounts; gearbox.yaml's shift schedule); its block_torque stays
 #                0: the engine part has no crank-torque signal
-#   final_drive  parts/final_drive_backlash.yaml (a free play of 2 alpha_b = 0.03 rad in each half shaft)
+#   final_drive  parts/final_drive_backlash.yaml (one free play of 2 alpha_b = 0.03 rad with the half shafts'
+#                compliance, at the carrier: the seed's single backlash element)
 #   tyres        parts/tyre_lugre.yaml (lumped LuGre)
 # Everything else (engine, wheels, body with pitch, PI driver, the road) is the sedan's. It states
 # only what differs (docs/vehicles.md "base").
@@ -23,12 +24,12 @@ name: sedan_planetary
 description: >
   Compact sedan with seed 003's control-oriented parts: 2.0 L mean-value engine behind an electronic
   throttle (the seed's equivalent 30 ms lag; the dc-motor throttle with its controller by part swap), torque converter with fluid inertia, four-speed planetary
-  automatic (clutch-to-clutch shifts, engine block on its mounts), final drive with half-shaft backlash,
+  automatic (clutch-to-clutch shifts, engine block on its mounts), final drive with the driveline's lumped backlash,
   driven front wheels with brakes and LuGre tyres, body with road load, heave and pitch on struts; a PI
   driver with feed-forward follows the speed trace v_ref.
 signals:
   plate_throttle: etc.throttle              # the electronic throttle's plate (0..1) the engine reads
-  half_shaft_torque: final_drive.shaft_left.e + final_drive.shaft_right.e   # both half shafts [N m]
+  half_shaft_torque: final_drive.axle_torque  # both half shafts [N m]
 submodels:
   etc:          {file: parts/throttle_lag.yaml, parameters: {theta_0_deg: 0},
                  signals: {theta_ref: etc.theta_open*driver.throttle}}

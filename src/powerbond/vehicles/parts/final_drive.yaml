@@ -16,6 +16,7 @@ parameters:
   eta: 1.0          # the hypoid mesh's efficiency on the torque (1: no such loss)
 signals:
   input_torque: 0
+  axle_torque: shaft_left.e + shaft_right.e   # both half shafts' torque [N m]
 elements:
   pinion:  {type: '1'}
   drag:    {type: R, effort: "(T_0 + (1 - eta)*abs(input_torque))*tanh(f/1.0) + c_drag*f"}
