@@ -233,6 +233,7 @@ class CSourceWriter:
             cap = ", ".join(names[s] for s in b.captured) or "0.0"
             warm = ", ".join(f"work[{off + j}]" for j in range(m))
             store = " ".join(f"work[{off + j}] = u[{j}];" for j in range(m))
+            solver = "pb_newton_linear" if step.is_linear() else "pb_newton"
             lines += [
                 f"    /* implicit block {b.index}: {_comment(step.label)} */",
                 f"    double {', '.join(unknowns)};",
@@ -240,7 +241,7 @@ class CSourceWriter:
                 f"        const double c[{max(len(b.captured), 1)}] = {{{cap}}};",
                 f"        double u[{m}] = {{{warm}}};",
                 "        const pb_ctx ctx = {t, x, p, c};",
-                f"        if (pb_newton({m}, u, pb_block{b.index}_eval, &ctx) == 0) {{ {store} }}",
+                f"        if ({solver}({m}, u, pb_block{b.index}_eval, &ctx) == 0) {{ {store} }}",
                 f"        else if (status == 0) status = {b.index + 1};",
                 "        " + " ".join(f"{v} = u[{j}];" for j, v in enumerate(unknowns)),
                 "    }",

@@ -152,6 +152,48 @@ def _newton(f, ctx, u):
     return _scalar_bracket(f, ctx, float(u[0]))
 
 
+def _newton_linear(f, ctx, u):
+    """A block whose Jacobian does not depend on its unknowns: Newton's first two iterations, the
+    second on the first's LU, else ``_newton`` from the warm start (runtime.c pb_newton_linear)."""
+    u0, u = list(u), list(u)
+    r, J = _eval(f, ctx, u, True)
+    norm = _norm(r)
+    if not math.isfinite(norm) or J is None:
+        return _newton(f, ctx, u0)
+    if norm == 0.0:
+        return u, True
+    scale = max(abs(v) for row in J for v in row)
+    if not math.isfinite(scale):
+        return _newton(f, ctx, u0)
+    J = [list(map(float, row)) for row in J]
+    A = [list(row) for row in J]
+    try:
+        piv = _lu(A, 1e-13 * (scale if scale > 0.0 else 1.0))
+    except ARITH_ERRORS:
+        return _newton(f, ctx, u0)
+    for it in range(2):
+        rounding = all(abs(ri) <= NEWTON_ROUNDING * sum(abs(a * uj) for a, uj in zip(row, u)) + NEWTON_ATOL
+                       for ri, row in zip(r, J))
+        try:
+            du = _lu_solve(A, piv, [-v for v in r])
+        except ARITH_ERRORS:
+            break
+        if not all(math.isfinite(d) for d in du):
+            break
+        if rounding or all(abs(d) <= NEWTON_RTOL * abs(ui) + NEWTON_ATOL for d, ui in zip(du, u)):
+            return [ui + d for ui, d in zip(u, du)], True
+        if it > 0:
+            break
+        u = [ui + d for ui, d in zip(u, du)]
+        r, _ = _eval(f, ctx, u, False)
+        nt = _norm(r)
+        if not (math.isfinite(nt) and nt <= (1.0 - 1e-4) * norm):
+            break
+        if nt == 0.0:
+            return u, True
+    return _newton(f, ctx, u0)
+
+
 def _scalar_bracket(f, ctx, a):
     """Widen a bracket around ``a`` until r changes sign, then regula falsi (Illinois), as runtime.c."""
     def r(v):
@@ -245,7 +287,7 @@ def _newton_damped(f, ctx, u):
 
 NAMESPACE = {"math": math, "nan": NAN, "inf": INF, "_sign": _sign, "_mod": _mod, "_pow": _pow, "_fmin": _fmin,
              "_fmax": _fmax, "_sum": _sum, "_product": _product, "_floor": _floor, "_ceil": _ceil, "_heaviside": _heaviside, "_xor": _xor,
-             "_newton": _newton, "pb_lookup1": pb_lookup1, "pb_slope1": pb_slope1, "pb_lookup2": pb_lookup2,
+             "_newton": _newton, "_newton_linear": _newton_linear, "pb_lookup1": pb_lookup1, "pb_slope1": pb_slope1, "pb_lookup2": pb_lookup2,
              "pb_lookup2_du": pb_lookup2_du, "pb_lookup2_dw": pb_lookup2_dw, "pb_lookup2_duw": pb_lookup2_duw}
 
 

@@ -149,7 +149,8 @@ def python_source(program: Program) -> str:
         m, off = b.size, b.offset
         cap = "".join(f"{names[s]}, " for s in b.captured)
         warm = ", ".join(f"work[{off + j}]" for j in range(m))
-        lines = [f"    u, ok = _newton(_block{b.index}, (t, x, p, ({cap})), [{warm}])",
+        solver = "_newton_linear" if step.is_linear() else "_newton"
+        lines = [f"    u, ok = {solver}(_block{b.index}, (t, x, p, ({cap})), [{warm}])",
                  "    if ok:"]
         lines += [f"        work[{off + j}] = u[{j}]" for j in range(m)]
         lines += ["    elif status == 0:", f"        status = {b.index + 1}"]

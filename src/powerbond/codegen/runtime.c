@@ -281,6 +281,47 @@ static int pb_newton(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
     return pb_scalar_bracket(u, f, ctx);
 }
 
+/* A block whose Jacobian does not depend on its unknowns (linear in them, as the frictions' holds
+ * are): Newton's course on it, its first two iterations, the second on the first's LU (the Jacobian
+ * is the same there), without evaluating and factoring the Jacobian again. Any other course (a
+ * step the line search would shorten, a third iteration) is left to pb_newton from the warm start. */
+static int pb_newton_linear(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
+    double r[PB_BLOCK_MAX], du[PB_BLOCK_MAX], u0[PB_BLOCK_MAX], J[PB_BLOCK_MAX * PB_BLOCK_MAX], A[PB_BLOCK_MAX * PB_BLOCK_MAX];
+    int piv[PB_BLOCK_MAX];
+    for (int i = 0; i < n; ++i) u0[i] = u[i];
+    f(ctx, u, r, J);
+    double norm = pb_norm2(n, r), scale = 0.0;
+    if (!isfinite(norm)) return pb_newton(n, u, f, ctx);
+    if (norm == 0.0) return 0;
+    for (int i = 0; i < n * n; ++i) { double a = fabs(J[i]); if (a > scale) scale = a; A[i] = J[i]; }
+    if (!isfinite(scale) || pb_lu(n, A, piv, 1e-13 * (scale > 0.0 ? scale : 1.0)) != 0) return pb_newton(n, u, f, ctx);
+    for (int it = 0; it < 2; ++it) {
+        int rounding = 1, small = 1;
+        for (int i = 0; i < n && rounding; ++i) {
+            double terms = 0.0;
+            for (int j = 0; j < n; ++j) terms += fabs(J[i * n + j] * u[j]);
+            if (fabs(r[i]) > PB_NEWTON_ROUNDING * terms + PB_NEWTON_ATOL) rounding = 0;
+        }
+        for (int i = 0; i < n; ++i) du[i] = -r[i];
+        pb_lu_solve(n, A, piv, du);
+        int finite = 1;
+        for (int i = 0; i < n; ++i) {
+            if (!isfinite(du[i])) finite = 0;
+            else if (fabs(du[i]) > PB_NEWTON_RTOL * fabs(u[i]) + PB_NEWTON_ATOL) small = 0;
+        }
+        if (!finite) break;
+        if (small || rounding) { for (int i = 0; i < n; ++i) u[i] += du[i]; return 0; }
+        if (it > 0) break;
+        for (int i = 0; i < n; ++i) u[i] += du[i];
+        f(ctx, u, r, NULL);
+        double nt = pb_norm2(n, r);
+        if (!(isfinite(nt) && nt <= (1.0 - 1e-4) * norm)) break;
+        if (nt == 0.0) return 0;
+    }
+    for (int i = 0; i < n; ++i) u[i] = u0[i];
+    return pb_newton(n, u, f, ctx);
+}
+
 /* ---- finite-difference jacobian (used when the program has no exact one) --------------------- */
 static int pb_jacobian_fd(double t, const double *x, const double *p, double *J, double *work) {
     double xp[PB_NXA], fp[PB_NXA], fm[PB_NXA];

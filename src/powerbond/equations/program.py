@@ -48,6 +48,16 @@ class ImplicitBlock:
     jacobian: tuple[tuple[sympy.Expr, ...], ...]
     label: str = ""
 
+    def is_linear(self) -> bool:
+        """Whether the residuals are linear in the unknowns: no entry of the Jacobian depends on
+        them, through ``inner`` either (the frictions' holds; code generation then solves the block
+        without evaluating its Jacobian twice)."""
+        depends = set(self.unknowns)
+        for step in self.inner:
+            if step.expr.free_symbols & depends:
+                depends.add(step.target)
+        return not any(entry.free_symbols & depends for row in self.jacobian for entry in row)
+
 
 Step = Union[Assign, ImplicitBlock]
 
