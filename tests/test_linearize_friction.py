@@ -4,6 +4,7 @@ systems (simulation/operating_point.py)."""
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,38 +14,20 @@ import powerbond
 from powerbond.cli import main
 from powerbond.errors import ModelError
 
-J1, J2, K, T_C = 0.5, 0.2, 100.0, 50.0
+J1, J2, K, T_C = 0.5, 0.2, 100.0, 50.0   # examples/clutch_on_a_spring.yaml
 # a driving inertia J1, a clutch of capacity T_c to an output inertia J2 on a spring k to ground:
 # held, (J1 + J2) on k; slipping, J2 alone on k (the clutch's torque does not depend on the states)
-MODEL = f"""
-name: clutch_on_a_spring
-parameters: {{J1: {J1}, J2: {J2}, k: {K}, T_c: {T_C}}}
-elements:
-  drive: {{type: '1'}}
-  J_a: {{type: I, inertia: J1}}
-  clutch: {{type: R, friction: T_c}}
-  out: {{type: '1'}}
-  J_b: {{type: I, inertia: J2}}
-  spring: {{type: C, stiffness: k}}
-  slip: {{type: '0'}}
-bonds:
-  - [drive, J_a]
-  - [drive, slip]
-  - [slip, clutch]
-  - [slip, out]
-  - [out, J_b]
-  - [out, spring]
-simulation: {{t_end: 1, method: rk4, dt: 0.001}}
-"""
+EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "clutch_on_a_spring.yaml"
 HELD = math.sqrt(K / (J1 + J2))      # 11.952 rad/s
 SLIPPING = math.sqrt(K / J2)         # 22.361 rad/s
 
 
 @pytest.fixture(scope="module")
-def model(tmp_path_factory):
-    path = tmp_path_factory.mktemp("clutch") / "clutch.yaml"
-    path.write_text(MODEL)
-    return path, powerbond.load(path)
+def model():
+    clutch = powerbond.load(EXAMPLE)
+    values = clutch.parameter_values()
+    assert (values["J1"], values["J2"], values["k"], values["T_c"]) == (J1, J2, K, T_C)
+    return EXAMPLE, clutch
 
 
 def frequency(linear) -> float:
