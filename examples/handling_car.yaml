@@ -1,9 +1,9 @@
 # A handling car with roll (issue 19; docs/handling.md): the planar car's forward and lateral
 # velocities and yaw rate (examples/planar_car.yaml) plus the sprung mass's roll phi about a
 # horizontal roll axis (phi > 0: the left side up, docs/conventions.md as examples/full_car.yaml),
-# corner springs and dampers through motion ratios, anti-roll bars, camber over wheel travel from
-# kinematic tables, the lateral load transfer per axle from the roll DOF, and a steering rack with
-# a compliant column against the front tyres' lateral forces through a mechanical trail.
+# corner springs and dampers through motion ratios, anti-roll bars, camber and toe over wheel travel
+# from kinematic tables, the lateral load transfer per axle from the roll DOF, and a steering rack
+# with a compliant column against the front tyres' lateral forces through a mechanical trail.
 #
 # Masses. m = m_s + m_u: the sprung mass m_s rolls, its centre of gravity h_s above the roll axis
 # (h_s = h_cs - h_ra; h_ra = (h_rc_f b + h_rc_r a) / L the roll axis under the CoG); the unsprung
@@ -38,7 +38,13 @@
 # |v_l| q / sigma an R), in the slip alpha_g = q / sigma - c_gamma * lean, the lean (the wheel's top
 # towards +y) = -phi + camber(z) on the left, -phi - camber(z) on the right, camber(z) the kinematic
 # table (top outward > 0; a double wishbone's -0.5 deg per 10 mm of bump front, -0.35 rear):
-# camber thrust c_gamma C_alpha lean (docs/tyres.md's camber stiffness, c_gamma = 0.1). Friction
+# camber thrust c_gamma C_alpha lean (docs/tyres.md's camber stiffness, c_gamma = 0.1). Toe over
+# travel (bump steer; toe-in > 0: the wheel's front towards the centreline) from the tables toe_f,
+# toe_r steers each wheel: delta_fl = delta - toe_f(z), delta_fr = delta + toe_f(z), delta_rl =
+# -toe_r(z), delta_rr = toe_r(z); in roll both wheels of an axle steer eps phi, eps = s t / 2 (s the
+# toe gain at zero travel [rad/m]): the roll steer (docs/handling.md). Shipped without (zero tables:
+# a layout with no bump steer); each contact patch's velocity in its wheel's axes, at (x_i, y_i),
+#   lateral = -sin(delta_i) (u - y_i r) + cos(delta_i) (v + x_i r)   (MTFs from u, v and r). Friction
 # D (1 + p_dz (F_z - F_z0) / F_z0), F_z0 the axle's static corner load: the load sensitivity that lets
 # the load transfer matter (p_dz = 0: cornering stiffness proportional to the load, no effect).
 #
@@ -125,10 +131,16 @@ parameters:
 tables:
   camber_f: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [3.6, 1.9, 1.0, -1.0, -2.05, -4.4]}    # [deg] over travel [m]
   camber_r: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [2.5, 1.35, 0.7, -0.7, -1.45, -3.1]}   # -0.35 deg / 10 mm
+  toe_f: {x: [-0.08, 0.08], values: [0, 0]}   # toe-in [deg] over travel [m]: none
+  toe_r: {x: [-0.08, 0.08], values: [0, 0]}
 signals:
   delta_sw: "sw_step*(0 if t < t_step else (1 if t > t_step + t_ramp else 0.5 - 0.5*cos(pi*(t - t_step)/t_ramp)))"
   sw_rate: "sw_step*pi/(2*t_ramp)*sin(pi*(t - t_step)/t_ramp) if t_step <= t <= t_step + t_ramp else 0"
   delta: (delta_sw - column_spring.q)/i_s              # front wheels' steering angle [rad]
+  delta_fl: delta - toe_f(travel_fl)*pi/180            # each wheel's, with its toe [rad]
+  delta_fr: delta + toe_f(travel_fr)*pi/180
+  delta_rl: -toe_r(travel_rl)*pi/180
+  delta_rr: toe_r(travel_rr)*pi/180
   steer_rate: steer.f                                  # delta' [rad/s]
   yaw_rate: yaw.f                                      # r [rad/s]
   speed: forward.f                                     # u [m/s]
@@ -167,12 +179,12 @@ signals:
   mu_fr: D*(1 + p_dz*(load_fr - F_z0_f)/F_z0_f)
   mu_rl: D*(1 + p_dz*(load_rl - F_z0_r)/F_z0_r)
   mu_rr: D*(1 + p_dz*(load_rr - F_z0_r)/F_z0_r)
-  rolling_speed_fl: abs(cos(delta)*(speed - (t_f/2)*yaw_rate) + sin(delta)*(lateral_speed + a*yaw_rate))
-  rolling_speed_fr: abs(cos(delta)*(speed + (t_f/2)*yaw_rate) + sin(delta)*(lateral_speed + a*yaw_rate))
-  rolling_speed_rl: abs(speed - (t_r/2)*yaw_rate)
-  rolling_speed_rr: abs(speed + (t_r/2)*yaw_rate)
-  front_lateral_force: -cos(delta)*(deflection_fl.e + deflection_fr.e)   # F_yf, body axes [N]
-  rear_lateral_force: -(deflection_rl.e + deflection_rr.e)
+  rolling_speed_fl: abs(cos(delta_fl)*(speed - (t_f/2)*yaw_rate) + sin(delta_fl)*(lateral_speed + a*yaw_rate))
+  rolling_speed_fr: abs(cos(delta_fr)*(speed + (t_f/2)*yaw_rate) + sin(delta_fr)*(lateral_speed + a*yaw_rate))
+  rolling_speed_rl: abs(cos(delta_rl)*(speed - (t_r/2)*yaw_rate) + sin(delta_rl)*(lateral_speed - b*yaw_rate))
+  rolling_speed_rr: abs(cos(delta_rr)*(speed + (t_r/2)*yaw_rate) + sin(delta_rr)*(lateral_speed - b*yaw_rate))
+  front_lateral_force: -(cos(delta_fl)*deflection_fl.e + cos(delta_fr)*deflection_fr.e)   # F_yf, body axes [N]
+  rear_lateral_force: -(cos(delta_rl)*deflection_rl.e + cos(delta_rr)*deflection_rr.e)
 elements:
   forward:  {type: '1'}                  # u
   lateral:  {type: '1'}                  # w: the whole car's CoG
@@ -235,25 +247,27 @@ elements:
   trail_fl: {type: TF, ratio: -t_m}
   trail_fr: {type: TF, ratio: -t_m}
   # tyres (examples/planar_car.yaml's, with camber and load sensitivity)
-  steer_u_fl: {type: MTF, ratio: -sin(delta)}
-  steer_v_fl: {type: MTF, ratio: cos(delta)}
-  steer_r_fl: {type: MTF, ratio: a*cos(delta) + (t_f/2)*sin(delta)}
+  steer_u_fl: {type: MTF, ratio: -sin(delta_fl)}
+  steer_v_fl: {type: MTF, ratio: cos(delta_fl)}
+  steer_r_fl: {type: MTF, ratio: a*cos(delta_fl) + (t_f/2)*sin(delta_fl)}
   contact_fl: {type: '0'}
   deflection_fl: {type: C, effort: "load_fl*mu_fl*sin(C*atan(B_f*slip_fl - E*(B_f*slip_fl - atan(B_f*slip_fl))))"}
   sliding_fl: {type: R, flow: "rolling_speed_fl*deflection_fl.q/sigma"}
-  steer_u_fr: {type: MTF, ratio: -sin(delta)}
-  steer_v_fr: {type: MTF, ratio: cos(delta)}
-  steer_r_fr: {type: MTF, ratio: a*cos(delta) - (t_f/2)*sin(delta)}
+  steer_u_fr: {type: MTF, ratio: -sin(delta_fr)}
+  steer_v_fr: {type: MTF, ratio: cos(delta_fr)}
+  steer_r_fr: {type: MTF, ratio: a*cos(delta_fr) - (t_f/2)*sin(delta_fr)}
   contact_fr: {type: '0'}
   deflection_fr: {type: C, effort: "load_fr*mu_fr*sin(C*atan(B_f*slip_fr - E*(B_f*slip_fr - atan(B_f*slip_fr))))"}
   sliding_fr: {type: R, flow: "rolling_speed_fr*deflection_fr.q/sigma"}
-  steer_v_rl: {type: TF, ratio: 1}
-  steer_r_rl: {type: TF, ratio: -b}
+  steer_u_rl: {type: MTF, ratio: -sin(delta_rl)}
+  steer_v_rl: {type: MTF, ratio: cos(delta_rl)}
+  steer_r_rl: {type: MTF, ratio: -b*cos(delta_rl) + (t_r/2)*sin(delta_rl)}
   contact_rl: {type: '0'}
   deflection_rl: {type: C, effort: "load_rl*mu_rl*sin(C*atan(B_r*slip_rl - E*(B_r*slip_rl - atan(B_r*slip_rl))))"}
   sliding_rl: {type: R, flow: "rolling_speed_rl*deflection_rl.q/sigma"}
-  steer_v_rr: {type: TF, ratio: 1}
-  steer_r_rr: {type: TF, ratio: -b}
+  steer_u_rr: {type: MTF, ratio: -sin(delta_rr)}
+  steer_v_rr: {type: MTF, ratio: cos(delta_rr)}
+  steer_r_rr: {type: MTF, ratio: -b*cos(delta_rr) - (t_r/2)*sin(delta_rr)}
   contact_rr: {type: '0'}
   deflection_rr: {type: C, effort: "load_rr*mu_rr*sin(C*atan(B_r*slip_rr - E*(B_r*slip_rr - atan(B_r*slip_rr))))"}
   sliding_rr: {type: R, flow: "rolling_speed_rr*deflection_rr.q/sigma"}
@@ -332,12 +346,16 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [trail_fr, contact_fr]
   - [contact_fr, deflection_fr]
   - [contact_fr, sliding_fr]
+  - [forward, steer_u_rl]
+  - [steer_u_rl, contact_rl]
   - [axis, steer_v_rl]
   - [steer_v_rl, contact_rl]
   - [yaw, steer_r_rl]
   - [steer_r_rl, contact_rl]
   - [contact_rl, deflection_rl]
   - [contact_rl, sliding_rl]
+  - [forward, steer_u_rr]
+  - [steer_u_rr, contact_rr]
   - [axis, steer_v_rr]
   - [steer_v_rr, contact_rr]
   - [yaw, steer_r_rr]

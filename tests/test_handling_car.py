@@ -10,7 +10,9 @@ steering rack with a compliant column; docs/handling.md) against hand formulas w
 * the steering ratio and the column's compliance  delta = delta_sw / i_s - t_m F_yf / (k_col i_s^2);
 * the understeer gradient  K_us = m b / (L C_f) - m a / (L C_r) + t_m m b / (L k_col i_s^2)
   + c_gamma rho (kappa_r - kappa_f)  (tyres, compliance steer, camber in roll), and the load
-  transfer's second-order part through the tyres' load sensitivity."""
+  transfer's second-order part through the tyres' load sensitivity;
+* roll steer from toe over travel  dK_us = -(eps_f - eps_r) rho,  eps = s t / 2  (the bicycle model
+  with each axle steered eps phi in roll, s the toe gain [rad/m])."""
 
 import math
 from pathlib import Path
@@ -20,6 +22,7 @@ import pytest
 
 import powerbond
 from powerbond.analysis import modes
+from powerbond.graph import Table
 
 HANDLING_CAR = Path(__file__).resolve().parent.parent / "examples" / "handling_car.yaml"
 DEG_PER_MM = math.pi / 180 / 1e-3          # a camber gain of 1 deg per mm, in rad per m
@@ -30,10 +33,10 @@ def model():
     return powerbond.load(HANDLING_CAR)
 
 
-def steady(model, **params):
+def steady(model, tables=None, **params):
     """Six seconds of a step steer (steady by then: the roll and yaw modes are damped within a
-    second); the end values and the parameter values."""
-    result = model.simulate(6.0, method="rk4", dt=1e-3, output_dt=0.5, params=params)
+    second); the end values and the parameter values. ``tables`` replaces kinematic tables."""
+    result = model.simulate(6.0, method="rk4", dt=1e-3, output_dt=0.5, params=params, tables=tables)
     end = {name: float(result[name][-1]) for name in
            ("speed", "yaw_rate", "roll_angle", "delta", "delta_sw", "load_fl", "load_fr", "load_rl", "load_rr",
             "deflection_fl.e", "deflection_fr.e")}
@@ -218,3 +221,26 @@ def test_a_step_steer_overshoots_in_roll_and_yaw_and_the_power_balances(model):
     assert result["load_fr"][-1] > result["load_fl"][-1] and result["load_rr"][-1] > result["load_rl"][-1]
     scale = max(float(np.max(np.abs(result[name]))) for name in result.columns() if name.endswith(".power"))
     assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
+
+
+def test_roll_steer_from_the_toe_tables_adds_its_understeer(model):
+    """Toe over travel: front toe-out in bump 0.1 deg per 10 mm, rear toe-in 0.05 deg per 10 mm (the
+    tables toe_f, toe_r: toe-in [deg] over travel [m]). In roll both wheels of an axle steer eps phi,
+    eps = s t / 2, with the front's the wrong way for the turn and the rear's into it: both add
+    understeer, -(eps_f - eps_r) rho. Measured at 0.6 m/s^2 against the linear formula with it (1e-2)
+    and as the difference to the car without (2e-2)."""
+    tables = {"toe_f": Table.of("toe_f", (-0.08, 0.08), (0.8, -0.8)),
+              "toe_r": Table.of("toe_r", (-0.08, 0.08), (-0.4, 0.4))}
+    end, v = steady(model, tables=tables, sw_step=0.1)
+    plain, _ = steady(model, sw_step=0.1)
+    eps_f = -0.01 * DEG_PER_MM * v["t_f"] / 2
+    eps_r = 0.005 * DEG_PER_MM * v["t_r"] / 2
+    front, rear = roll_stiffness(v)
+    h_s = sprung_height(v)
+    rho = v["m_s"] * h_s / (front + rear - v["m_s"] * v["g"] * h_s)
+    roll_steer = -(eps_f - eps_r) * rho
+    expected, _, _ = linear_understeer(v)
+    assert roll_steer > 0.2 * expected
+    assert measured_understeer(end, v) == pytest.approx(expected + roll_steer, rel=1e-2)
+    assert measured_understeer(end, v) - measured_understeer(plain, v) == pytest.approx(roll_steer, rel=2e-2)
+    assert end["a_y"] < 0.7
