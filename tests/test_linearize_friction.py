@@ -49,6 +49,15 @@ def test_a_hold_beyond_capacity_or_a_slip_makes_it_slip(model):
     assert frequency(clutch.linearize(at={"J_a.p": J1})) == pytest.approx(SLIPPING, rel=1e-12)
 
 
+def test_a_clutch_of_no_capacity_holds_nothing(model):
+    """T_c = 0 (a released clutch) at rest with the spring preloaded: the hold 28.6 N m is beyond
+    its zero capacity either way, so it slips (and is not taken for a freewheel, whose slipping
+    effort is also a single value)."""
+    _, clutch = model
+    linear = clutch.linearize(at={"spring.q": 0.4}, params={"T_c": 0.0})
+    assert frequency(linear) == pytest.approx(SLIPPING, rel=1e-12)
+
+
 def test_the_mode_can_be_set_as_part_of_the_operating_point(model):
     _, clutch = model
     assert frequency(clutch.linearize(at={"clutch.stuck": 0})) == pytest.approx(SLIPPING, rel=1e-12)

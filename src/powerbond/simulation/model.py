@@ -373,7 +373,8 @@ class Model:
                 x[names.index(name)] = float(value)
             else:
                 values[name] = float(value)
-        frictions = [name for name, element in self.graph.elements.items() if is_friction(element)]
+        frictions = {name: "freewheel" in element.laws for name, element in self.graph.elements.items()
+                     if is_friction(element)}
         if frictions:
             from .operating_point import friction_modes
 

@@ -21,11 +21,12 @@ import numpy as np
 from powerbond.equations.program import SLIP_ZERO
 
 
-def friction_modes(system, p: np.ndarray, t: float, x: np.ndarray, frictions: list[str],
+def friction_modes(system, p: np.ndarray, t: float, x: np.ndarray, frictions: dict[str, bool],
                    given: set[str]) -> dict[str, float]:
-    """``NAME.stuck`` and ``NAME.direction`` of each friction element in ``frictions`` at ``(t, x)``,
-    found as the module says; ``p`` (the compiled parameter vector) holds the discrete values and
-    ends with the modes found; an element whose ``NAME.stuck`` is in ``given`` keeps its mode."""
+    """``NAME.stuck`` and ``NAME.direction`` of each friction element in ``frictions`` (name: whether
+    it is a freewheel) at ``(t, x)``, found as the module says; ``p`` (the compiled parameter
+    vector) holds the discrete values and ends with the modes found; an element whose
+    ``NAME.stuck`` is in ``given`` keeps its mode. A freewheel slips only backward (direction -1)."""
     index = {name: k for k, name in enumerate(system.parameter_names)}
     outputs = {name: k for k, name in enumerate(system.output_names)}
 
@@ -43,9 +44,9 @@ def friction_modes(system, p: np.ndarray, t: float, x: np.ndarray, frictions: li
         forward = read(f"{name}.e")
         set_mode(name, 0.0, -1.0)
         backward = read(f"{name}.e")
-        capacity[name] = (None if forward == backward else forward, backward)   # a freewheel: one effort
+        capacity[name] = (None if frictions[name] else forward, backward)   # a freewheel: no forward capacity
         held = abs(slip[name]) <= SLIP_ZERO
-        set_mode(name, 1.0 if held else 0.0, 1.0 if slip[name] > 0 or (held and forward != backward) else -1.0)
+        set_mode(name, 1.0 if held else 0.0, -1.0 if frictions[name] or (slip[name] < 0 and not held) else 1.0)
     while True:
         worst, excess, way = None, 0.0, 0.0
         for name in free:
@@ -59,5 +60,5 @@ def friction_modes(system, p: np.ndarray, t: float, x: np.ndarray, frictions: li
                     worst, excess, way = name, beyond / scale, pushes
         if worst is None:
             break
-        set_mode(worst, 0.0, way if capacity[worst][0] is not None else -1.0)
+        set_mode(worst, 0.0, -1.0 if frictions[worst] else way)
     return {f"{name}.{variable}": p[index[f"{name}.{variable}"]] for name in free for variable in ("stuck", "direction")}
