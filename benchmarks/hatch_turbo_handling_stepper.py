@@ -25,7 +25,7 @@ sys.path.insert(0, str(HERE.parent / "src"))
 from hatch_turbo_stepper import DT, METHODS, T_END, TARGET_REAL_TIME, TARGET_STEP, measure  # noqa: E402
 from timing import generated_by  # noqa: E402
 
-EXAMPLE = HERE.parent / "examples" / "hatch_turbo_handling.yaml"
+EXAMPLE = HERE.parent / "src" / "powerbond" / "vehicles" / "hatch_turbo_handling.yaml"
 
 
 def launch(model, method: str) -> dict:
@@ -77,7 +77,7 @@ def main(argv=None) -> int:
     if not args.no_docs:
         text = ("# Benchmarks: hatch-turbo on the handling chassis in a simulator's loop\n\n"
                 + generated_by("python benchmarks/hatch_turbo_handling_stepper.py") + "\n\n"
-                "`examples/hatch_turbo_handling.yaml` (the hatch-turbo's powertrain on the handling car's chassis: u, v, r, "
+                "`--vehicle hatch-turbo-handling` (src/powerbond/vehicles/hatch_turbo_handling.yaml: the hatch-turbo's powertrain on the handling car's chassis: u, v, r, "
                 "roll, combined-slip front tyres; docs/hatch-turbo-handling.md) and the longitudinal `hatch-turbo` "
                 "(`powerbond/vehicles/hatch_turbo.yaml`) over seed 002's launch test, 40 s, straight: idling to 2 s, then "
                 "the clutch in at full throttle through the gears. Each method steps each car at 1.25 ms, one step a "

@@ -1,21 +1,19 @@
 """The numbers of docs/hatch-turbo-handling.md: the hatch-turbo on the handling chassis
-(examples/hatch_turbo_handling.yaml) launched straight and on the steady-state circle, RK4 at seed
+(--vehicle hatch-turbo-handling, src/powerbond/vehicles/hatch_turbo_handling.yaml) launched straight and on the steady-state circle, RK4 at seed
 002's 1.25 ms, against the longitudinal hatch-turbo (the same method and step).
 
     python examples/hatch_turbo_handling.py
 """
 
-from importlib import resources
-from pathlib import Path
 
 import numpy as np
 
 import powerbond
 from powerbond.vehicles.ledger import ledger
+from powerbond.vehicles.run import vehicle_path
 from powerbond.vehicles.slots import load_vehicle
 
 DT = 1.25e-3
-HERE = Path(__file__).resolve().parent
 
 
 def zero_to_100(result) -> float:
@@ -25,8 +23,8 @@ def zero_to_100(result) -> float:
 
 
 def main() -> None:
-    car = powerbond.load(HERE / "hatch_turbo_handling.yaml")
-    hatch = load_vehicle(Path(str(resources.files("powerbond.vehicles").joinpath("hatch_turbo.yaml"))))
+    car = powerbond.load(vehicle_path("hatch-turbo-handling"))
+    hatch = load_vehicle(vehicle_path("hatch-turbo"))
     launch = car.simulate(40.0, method="rk4", dt=DT, output_dt=DT, activity="energy")
     reference = hatch.simulate(40.0, method="rk4", dt=DT, output_dt=DT, activity="energy")
     a, b = zero_to_100(launch), zero_to_100(reference)

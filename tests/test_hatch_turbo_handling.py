@@ -1,4 +1,4 @@
-"""The hatch-turbo on the handling car's chassis (examples/hatch_turbo_handling.yaml; issue 19's
+"""The hatch-turbo on the handling car's chassis (--vehicle hatch-turbo-handling, src/powerbond/vehicles/hatch_turbo_handling.yaml; issue 19's
 integration; docs/hatch-turbo-handling.md): the hatch-turbo's powertrain from the part library
 driving two combined-slip front tyres on the handling car's u, v, r, roll chassis.
 
@@ -13,17 +13,16 @@ driving two combined-slip front tyres on the handling car's u, v, r, roll chassi
 * the steady-state circle option settles to a steady turn with a_y = u r and the roll gradient
   phi = m_s a_y h_s / (K_phi,f + K_phi,r - m_s g h_s) of the handling car."""
 
-from importlib import resources
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import powerbond
 from powerbond.vehicles.ledger import ledger
+from powerbond.vehicles.run import vehicle_path
 from powerbond.vehicles.slots import load_vehicle
 
-EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "hatch_turbo_handling.yaml"
+EXAMPLE = vehicle_path("hatch-turbo-handling")   # src/powerbond/vehicles/hatch_turbo_handling.yaml
 DT, T_END = 1.25e-3, 14.0       # seed 002's step; past 100 km/h (about 10.8 s)
 
 
@@ -53,7 +52,7 @@ def test_it_launches_straight(launch):
 
 
 def test_zero_to_100_within_5_percent_of_the_longitudinal_hatch(launch):
-    hatch = load_vehicle(Path(str(resources.files("powerbond.vehicles").joinpath("hatch_turbo.yaml"))))
+    hatch = load_vehicle(vehicle_path("hatch-turbo"))
     reference = hatch.simulate(T_END, method="rk4", dt=DT, output_dt=0.01)
     assert zero_to_100(launch) == pytest.approx(zero_to_100(reference), rel=0.05)
 
@@ -79,3 +78,18 @@ def test_steady_state_circle(model):
     p = model.parameter_values()
     gradient = p["m_s"] * p["h_s"] / (p["K_phi_f"] + p["K_phi_r"] - p["m_s"] * p["g"] * p["h_s"])
     assert abs(phi.mean()) == pytest.approx(gradient * abs(a_y.mean()), rel=0.03)
+
+
+def test_built_in_from_the_command_line(tmp_path):
+    """`--vehicle hatch-turbo-handling` runs its own launch driver and reports 0-100 km/h; it is no
+    driving simulator's vehicle yet (no steering-wheel input): exit 2 with the reason."""
+    from click.testing import CliRunner
+
+    from powerbond.cli import main
+
+    run = CliRunner().invoke(main, ["vehicle", "simulate", "--vehicle", "hatch-turbo-handling"])
+    assert run.exit_code == 0, run.output
+    assert "hatch-turbo-handling over its own driver" in run.output and "100 km/h at t =" in run.output
+    refused = CliRunner().invoke(main, ["export", "fmu", "hatch-turbo-handling", "--out", str(tmp_path / "car.fmu")])
+    assert refused.exit_code == 2 and "no steering-wheel input" in refused.output
+    assert not (tmp_path / "car.fmu").exists()

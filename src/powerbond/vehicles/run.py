@@ -30,7 +30,7 @@ from .slots import load_vehicle
 VEHICLES = {"sedan": "sedan.yaml", "suv": "suv.yaml", "sedan-manual": "sedan_manual.yaml",
             "sedan-complete": "sedan_complete.yaml", "sedan-proper": "sedan_proper.yaml",
             "sedan-planetary": "sedan_planetary.yaml", "hatch-turbo": "hatch_turbo.yaml",
-            "working-machine": "working_machine.yaml"}
+            "hatch-turbo-handling": "hatch_turbo_handling.yaml", "working-machine": "working_machine.yaml"}
 #: The columns ``--out`` writes first (SI units), then every other signal.
 COLUMNS = ("t", "v_ref", "vehicle_speed", "engine_speed", "gear", "fuel_rate", "throttle", "brake",
            "manifold_pressure")

@@ -43,6 +43,10 @@ def simulator_text(path: Path) -> str:
     tree = yaml.safe_load(vehicle_text(path))
     submodels = tree.get("submodels") or {}
     missing = [slot for slot in ("driver", "body", "wheel_left", "wheel_right") if slot not in submodels]
+    if "tyre_fl" in submodels:
+        raise ModelError(Problem("a car on the handling chassis has no steering-wheel input yet, so it is not a "
+                                 "driving simulator's vehicle (its own driver: powerbond vehicle simulate; a host "
+                                 "steps it with Model.stepper)", "MODEL"), source=printable(path))
     if missing:
         raise ModelError(Problem(f"a driving simulator needs the vehicle's slots {', '.join(missing)} (a reduced "
                                  "vehicle is one flat model: export the vehicle it came from)", "MODEL"),

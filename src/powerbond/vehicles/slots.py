@@ -3,8 +3,9 @@ the part in a slot (one line in a vehicle file, one keyword here).
 
 A vehicle file is a model file whose ``submodels`` are its slots (``sedan.yaml``). ``SLOTS`` names
 those every car has, ``MACHINE_SLOTS`` those of a hydrostatic working machine (a vehicle with an
-``hst`` slot: ``working_machine.yaml``); a part is a file of ``parts/`` by its name
-(``tyre_burckhardt``) or a path.
+``hst`` slot: ``working_machine.yaml``), ``HANDLING_SLOTS`` those of a car on the handling chassis
+(a vehicle with a ``tyre_fl`` slot: the chassis is its own elements, ``hatch_turbo_handling.yaml``);
+a part is a file of ``parts/`` by its name (``tyre_burckhardt``) or a path.
 """
 
 from __future__ import annotations
@@ -44,10 +45,24 @@ MACHINE_SLOTS = {
     "driver": "the driver: accelerator, brake, gear lever, direction",
 }
 
+#: Slot → what fills it, for a car on the handling chassis (docs/hatch-turbo-handling.md): the
+#: chassis (u, v, yaw, roll, corners, steering, rear tyres) is the vehicle file's own elements.
+HANDLING_SLOTS = {
+    "engine": "the engine with its air induction (rotational port shaft)",
+    "converter": "the clutch or torque converter (transmission)",
+    "gearbox": "the gearbox (transmission)",
+    "final_drive": "final drive, differential and half shafts (driveline)",
+    "wheel_fl": "the front left wheel with its brake", "wheel_fr": "the front right wheel with its brake",
+    "tyre_fl": "the front left tyre (combined slip)", "tyre_fr": "the front right tyre (combined slip)",
+    "driver": "the driver: throttle, brake, clutch, gear lever",
+}
+
 
 def vehicle_slots(tree: dict) -> dict[str, str]:
-    """The slots of the vehicle file ``tree``: a working machine's where it has an ``hst`` slot, else a car's."""
-    return MACHINE_SLOTS if "hst" in (tree.get("submodels") or {}) else SLOTS
+    """The slots of the vehicle file ``tree``: a working machine's where it has an ``hst`` slot, a
+    handling car's where it has a ``tyre_fl`` slot, else a car's."""
+    submodels = tree.get("submodels") or {}
+    return MACHINE_SLOTS if "hst" in submodels else HANDLING_SLOTS if "tyre_fl" in submodels else SLOTS
 
 
 def parts_directory() -> Path:
