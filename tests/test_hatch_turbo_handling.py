@@ -93,3 +93,20 @@ def test_built_in_from_the_command_line(tmp_path):
     refused = CliRunner().invoke(main, ["export", "fmu", "hatch-turbo-handling", "--out", str(tmp_path / "car.fmu")])
     assert refused.exit_code == 2 and "no steering-wheel input" in refused.output
     assert not (tmp_path / "car.fmu").exists()
+
+
+def test_the_ledger_reads_nonlinear_springs_from_the_rows_and_says_so():
+    """The tyres' deflection springs have no closed-form energy: the ledger sums ∫ e dq over the
+    output rows (Ledger.sampled names them). On the circle, rows every 0.1 s read the closure as
+    -2e-3 and the warning says to take a finer --output-dt; a row at every step reads it within 1e-5."""
+    from powerbond.errors import PowerbondWarning
+    from powerbond.vehicles.run import simulate_vehicle
+
+    with pytest.warns(PowerbondWarning, match="read from the output rows, so a finer --output-dt"):
+        model, coarse, summary = simulate_vehicle("hatch-turbo-handling", params={"steer_mode": 1})
+    book = ledger(model, coarse)
+    assert {"deflection_rl", "deflection_rr", "tyre_fl.deflection_x"} <= set(book.sampled)
+    assert "mass_u" not in book.sampled and "spring_fl" not in book.sampled     # linear: ½ p²/m, ½ k q²
+    assert abs(summary.energy_closure) > 1e-3
+    _, _, fine = simulate_vehicle("hatch-turbo-handling", params={"steer_mode": 1}, output_dt=DT)
+    assert abs(fine.energy_closure) < 1e-5

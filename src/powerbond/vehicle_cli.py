@@ -31,6 +31,8 @@ def vehicle():
 @click.option("--summary", "summary_path", type=OutputFile(*JSON_SUFFIXES), help="Write the summary as FILE.json.")
 @click.option("--dt", type=POSITIVE, help="Fixed step [s] (default: the vehicle file's).")
 @click.option("--method", type=METHOD, help="rk4, euler-si, ros2 or mixed (default: the vehicle file's).")
+@click.option("--output-dt", type=POSITIVE, default=0.1, show_default=True,
+              help="Output interval [s]: the rows written, and the samples the energy ledger reads.")
 @click.option("--part", "part_specs", multiple=True, metavar="SLOT=PART",
               help="Put a library part (or a file) in a slot, e.g. tyre_left=tyre_burckhardt. Repeatable.")
 @click.option("--road", type=click.Path(dir_okay=False), help="Road profile CSV: distance, elevation [m].")
@@ -41,15 +43,15 @@ def vehicle():
 @click.option("--set", "sets", multiple=True, metavar="NAME=VALUE",
               help="Override a parameter, e.g. drawbar_load=20000 or engine.P_max=90000 (repeatable).")
 @guarded
-def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, method, part_specs, road, grade,
-                     start, ambient, sets):
+def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, method, output_dt, part_specs, road,
+                     grade, start, ambient, sets):
     """Run a vehicle over a drive cycle (or on pedal profiles); print distance, fuel, L/100 km, mpg,
     speed error or top speed, shifts."""
     from powerbond.vehicles.run import COLUMNS, TRACE_TOLERANCE
 
     try:
         loaded, result, summary = _run(vehicle_name, cycle, pedals, part_specs, road, grade, dt=dt, method=method,
-                                       start=start, ambient=ambient, sets=sets)
+                                       start=start, ambient=ambient, sets=sets, output_dt=output_dt)
     except SimulationError as error:
         if out and error.partial is not None:
             error.partial.write(writable(out), first=COLUMNS)
@@ -73,7 +75,7 @@ def vehicle_simulate(vehicle_name, cycle, pedals, out, plot, summary_path, dt, m
 
 
 def _run(vehicle_name, cycle, pedals, part_specs, road, grade, *, dt, method, energy=True, start="hot",
-         ambient=None, sets=()):
+         ambient=None, sets=(), output_dt=0.1):
     """The vehicle over its cycle or on its pedals (one of them), with the progress bar:
     ``(model, result, summary)``."""
     from powerbond.vehicles.run import simulate_pedals, simulate_vehicle
@@ -82,7 +84,7 @@ def _run(vehicle_name, cycle, pedals, part_specs, road, grade, *, dt, method, en
         raise ModelError("--cycle and --pedals: give one of them (a driver follows a cycle; pedals drive open loop)")
     bar = Progress(f"{vehicle_name} {'on' if pedals else 'over'} {pedals or cycle or 'its cycle'}")
     options = dict(dt=dt, method=method, energy=energy, parts=_parts(part_specs), road=_road(road, grade), progress=bar,
-                   params=assignments(sets, "--set") or None)
+                   params=assignments(sets, "--set") or None, output_dt=output_dt)
     try:
         if pedals:
             if start != "hot" or ambient is not None:
@@ -121,20 +123,23 @@ def _road(road, grade):
 @click.option("--method", type=METHOD, default="rk4", show_default=True, help="rk4, euler-si, ros2 or mixed.")
 @click.option("--dt", type=POSITIVE, default=0.005, show_default=True,
               help="Fixed step [s] (sedan-complete's fuel system: 1e-4).")
+@click.option("--output-dt", type=POSITIVE, default=0.1, show_default=True,
+              help="Output interval [s]: the rows written, and the samples the energy ledger reads.")
 @click.option("--out", type=OutputFile(*TABLE_SUFFIXES), help="Write the ledger's entries as FILE.csv.")
 @click.option("--plot", type=OutputFile(*PLOT_SUFFIXES), help="Draw it as a Sankey picture (PNG).")
 @click.option("--start", type=click.Choice(["hot", "cold"]), default="hot", show_default=True, help="The engine's start.")
 @click.option("--ambient", type=FINITE, help="Ambient temperature [°C].")
 @click.option("--set", "sets", multiple=True, metavar="NAME=VALUE", help="Override a parameter (repeatable).")
 @guarded
-def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, method, dt, out, plot, start, ambient, sets):
+def vehicle_ledger(vehicle_name, cycle, pedals, part_specs, road, grade, method, dt, output_dt, out, plot, start,
+                   ambient, sets):
     """Where the fuel energy of a run went, per part and element (RK4 at 5 ms by default)."""
     from powerbond.vehicles.ledger import ledger, sankey
     from powerbond.vehicles.run import TRACE_TOLERANCE
 
     try:
         loaded, result, summary = _run(vehicle_name, cycle, pedals, part_specs, road, grade, dt=dt, method=method,
-                                       start=start, ambient=ambient, sets=sets)
+                                       start=start, ambient=ambient, sets=sets, output_dt=output_dt)
     except SimulationError as error:
         raise ModelError(f"no ledger: the run failed ({error}); a ledger needs a complete run") from None
     book = ledger(loaded, result)

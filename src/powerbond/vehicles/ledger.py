@@ -45,6 +45,7 @@ class Ledger:
     indicated_work: float       # the combustion source's work [J]
     entries: tuple[Entry, ...]
     pseudo: float               # the air path's Σ ∫ p m dt (not energy; 0 by its own balance)
+    sampled: tuple[str, ...] = ()   # storage elements whose ΔE is ∫ e dq (∫ f dp) over the output rows
 
     @property
     def combustion_heat(self) -> float:
@@ -111,7 +112,7 @@ def ledger(model, result, *, heating_value: float | None = None, combustion: str
                                  "activity='energy' (simulate_vehicle(..., energy=True))", "ledger"))
     graph = model.graph
     network = energy_network(graph, combustion)
-    entries, pseudo = [], 0.0
+    entries, pseudo, sampled = [], 0.0, []
     for name, element in graph.elements.items():
         if not element.kind.is_one_port or name == combustion:
             continue
@@ -122,6 +123,8 @@ def ledger(model, result, *, heating_value: float | None = None, combustion: str
         part = name.split(".")[0]
         if element.kind in (Kind.I, Kind.C):
             entries.append(Entry(part, name, "stored", _stored(element, name, result, values)))
+            if not _closed_form(element):
+                sampled.append(name)
         elif element.kind is Kind.R:
             entries.append(Entry(part, name, "loss", integral))
         elif name.endswith(".slope"):
@@ -131,7 +134,12 @@ def ledger(model, result, *, heating_value: float | None = None, combustion: str
         else:
             entries.append(Entry(part, name, "converter" if part == "converter" else "source", integral))
     fuel = heating_value * float(result["fuel_used"][-1] - result["fuel_used"][0])
-    return Ledger(fuel, -float(result[ENERGY + combustion][-1]), tuple(entries), pseudo)
+    return Ledger(fuel, -float(result[ENERGY + combustion][-1]), tuple(entries), pseudo, tuple(sampled))
+
+
+def _closed_form(element) -> bool:
+    """Whether a storage element's ΔE has a closed form in its state (a linear I or C)."""
+    return any(law in element.laws for law in ("inertia", "stiffness", "compliance"))
 
 
 def _stored(element, name, result, values) -> float:
@@ -139,11 +147,11 @@ def _stored(element, name, result, values) -> float:
     laws = element.laws
     if element.kind is Kind.I:
         p = np.asarray(result[f"{name}.p"])
-        if "inertia" in laws:
+        if _closed_form(element):
             return float((p[-1] ** 2 - p[0] ** 2) / (2 * evaluate(laws["inertia"], values)))
         return float(np.trapezoid(np.asarray(result[f"{name}.f"]), p))
     q = np.asarray(result[f"{name}.q"])
-    if "stiffness" in laws or "compliance" in laws:
+    if _closed_form(element):
         k = evaluate(laws["stiffness"], values) if "stiffness" in laws else 1 / evaluate(laws["compliance"], values)
         return float(k * (q[-1] ** 2 - q[0] ** 2) / 2)
     return float(np.trapezoid(np.asarray(result[f"{name}.e"]), q))

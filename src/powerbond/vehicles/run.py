@@ -200,11 +200,15 @@ def _summary(model, result, *, vehicle: str, scenario: str, trace: bool, energy:
 
         from .ledger import ledger
 
-        closure = ledger(model, result).closure
+        book = ledger(model, result)
+        closure = book.closure
         if abs(closure) > CLOSURE_WARNING:
+            sampled = ", ".join(book.sampled[:3]) + (", …" if len(book.sampled) > 3 else "")
+            advice = (f"the stored energy of {len(book.sampled)} nonlinear elements ({sampled}) is read from the "
+                      "output rows, so a finer --output-dt reads it closer; else " if book.sampled else "")
             warnings.warn(f"{vehicle} over {scenario}: the energy ledger closes to {closure:.1e} (more than "
                           f"{CLOSURE_WARNING:g}): the run {'created' if closure < 0 else 'lost'} energy numerically; "
-                          "try a smaller --dt or --method rk4", PowerbondWarning, stacklevel=3)
+                          f"{advice}try a smaller --dt or --method rk4", PowerbondWarning, stacklevel=3)
     fuel = FuelProperties.of(model)
     summary = summarize(result, vehicle=vehicle, scenario=scenario, trace=trace, fuel=fuel, closure=closure)
     if proc is None:
