@@ -48,10 +48,8 @@ MACHINE_SLOTS = {
 #: Slot → what fills it, for a car on the handling chassis (docs/hatch-turbo-handling.md): the
 #: chassis (u, v, yaw, roll, corners, steering, rear tyres) is the vehicle file's own elements.
 HANDLING_SLOTS = {
-    "engine": "the engine with its air induction (rotational port shaft)",
+    **{slot: SLOTS[slot] for slot in ("engine", "gearbox", "final_drive")},
     "converter": "the clutch or torque converter (transmission)",
-    "gearbox": "the gearbox (transmission)",
-    "final_drive": "final drive, differential and half shafts (driveline)",
     "wheel_fl": "the front left wheel with its brake", "wheel_fr": "the front right wheel with its brake",
     "tyre_fl": "the front left tyre (combined slip)", "tyre_fr": "the front right tyre (combined slip)",
     "driver": "the driver: throttle, brake, clutch, gear lever",
