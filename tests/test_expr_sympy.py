@@ -6,7 +6,7 @@ import math
 
 import pytest
 import sympy
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from powerbond.expr import (BoolOp, Binary, Call, Compare, ExpressionError, IfElse, Name, Not, Number, Unary,
@@ -106,8 +106,20 @@ def _extend(children):
 trees = st.recursive(simple, _extend, max_leaves=10)
 
 
+def _undefined_branch(expr, env) -> bool:
+    """Whether a sub-expression the evaluation skipped (an `and`/`or`/`if` not taken) is undefined
+    there: the evaluator never reaches it, sympy builds every branch (0**-1 is sympy's zoo)."""
+    for node in expr.walk():
+        try:
+            evaluate(node, env)
+        except ExpressionError:
+            return True
+    return False
+
+
 @settings(max_examples=250, deadline=None)
 @given(trees, st.lists(st.sampled_from(VALUES), min_size=3, max_size=3))
+@example(BoolOp("and", (Number(0), Call("min", (Number(0), Binary("**", Number(0), Number(-1)))))), [-2.5] * 3)
 def test_to_sympy_agrees_with_evaluate(expr, values):
     env = dict(zip(NAMES, values))
     try:
@@ -115,5 +127,10 @@ def test_to_sympy_agrees_with_evaluate(expr, values):
     except ExpressionError:
         assume(False)
     assume(abs(expected) < 1e12)
-    got = numeric(to_sympy(expr, sym), env)
+    try:
+        converted = to_sympy(expr, sym)
+    except ExpressionError as error:   # refused with a clear error, only for an undefined branch not taken
+        assert "cannot convert to sympy" in str(error) and _undefined_branch(expr, env), (str(expr), error)
+        return
+    got = numeric(converted, env)
     assert math.isclose(got, expected, rel_tol=1e-9, abs_tol=1e-9), (str(expr), env, got, expected)
