@@ -1,7 +1,8 @@
-"""The complete sedan (sedan-complete) against the proper one (sedan-proper) in one run: I, C and R
-elements, states, operations of the generated right-hand side, and wall time for seed 000's 30 s
-scenario (profile 3, open loop) and for UDDS (closed loop), per solver; writes
-docs/benchmarks-vehicle-reduction.md. Seed 000: −86 % operations, −92 % time (142 s → 12 s).
+"""The complete sedan (sedan-complete) against the proper one (sedan-proper), and the plain
+mean-value sedan beside them, in one run: I, C and R elements, states, operations of the generated
+right-hand side, and wall time for seed 000's 30 s scenario (profile 3, open loop) and for UDDS
+(closed loop), per solver; writes docs/benchmarks-vehicle-reduction.md. Seed 000: −86 % operations,
+−92 % time (142 s → 12 s); issue 17: the proper car faster than the plain sedan over UDDS.
 
     python benchmarks/vehicle_reduction.py            # about 4 minutes
     python benchmarks/vehicle_reduction.py --no-docs
@@ -27,7 +28,9 @@ from powerbond.vehicles.slots import load_vehicle
 REPO = Path(__file__).resolve().parent.parent
 #: (scenario, method, step [s]); the complete car's fuel rail needs 10 us to be resolved.
 RUNS = [("profile 3", "euler-si", 1e-5), ("profile 3", "euler-si", 1e-4), ("profile 3", "euler-si", 1e-3),
-        ("profile 3", "euler-si", 2e-2), ("profile 3", "rk4", 1e-4), ("UDDS", "euler-si", 2e-2)]
+        ("profile 3", "euler-si", 2e-2), ("profile 3", "rk4", 1e-4), ("UDDS", "euler-si", 2e-2), ("UDDS", "ros2", 1e-2),
+        ("UDDS", "ros2", 2e-2)]
+CARS = ("sedan-complete", "sedan-proper", "sedan")
 
 
 def _time(model, scenario: str, method: str, dt: float, repeats: int) -> float | None:
@@ -44,12 +47,16 @@ def _time(model, scenario: str, method: str, dt: float, repeats: int) -> float |
         return None
 
 
+def _cell(seconds: float | None) -> str:
+    return "failed" if seconds is None else f"{seconds:.3f}"
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--no-docs", action="store_true", help="print only")
     args = parser.parse_args()
     rows = []
-    for name in ("sedan-complete", "sedan-proper"):
+    for name in CARS:
         models = {"profile 3": load_vehicle(vehicle_path(name), open_loop=True), "UDDS": load_vehicle(vehicle_path(name))}
         graph = models["UDDS"].graph
         energy = sum(1 for e in graph.elements.values() if e.kind in (Kind.I, Kind.C, Kind.R))
@@ -57,21 +64,25 @@ def main() -> int:
                  for scenario, method, dt in RUNS]
         rows.append((name, energy, len(models["UDDS"].equations().state_names), operations(models["UDDS"]), times))
         print(name, rows[-1][1:4], times, file=sys.stderr)
-    (full, *_, full_times), (proper, *_, proper_times) = rows
+    (full, *_, full_times), (proper, *_, proper_times), (plain, *_, plain_times) = rows
     header = ("| | I, C, R | states | operations | " +
               " | ".join(f"{s}, {m} {dt:g} s [s]" for s, m, dt in RUNS) + " |")
     lines = [header, "|---" * (4 + len(RUNS)) + "|"]
     for name, energy, states, ops, times in rows:
-        cells = " | ".join("failed" if t is None else f"{t:.3f}" for t in times)
+        cells = " | ".join(_cell(t) for t in times)
         lines.append(f"| {name} | {energy} | {states} | {ops} | {cells} |")
     change = [("—" if a is None or b is None else f"{b / a - 1:+.0%}") for a, b in zip(full_times, proper_times)]
-    lines.append(f"| change | {rows[1][1] / rows[0][1] - 1:+.0%} | {rows[1][2] / rows[0][2] - 1:+.0%} | "
+    lines.insert(4, f"| change | {rows[1][1] / rows[0][1] - 1:+.0%} | {rows[1][2] / rows[0][2] - 1:+.0%} | "
                  f"{rows[1][3] / rows[0][3] - 1:+.0%} | " + " | ".join(change) + " |")
     own = full_times[0], proper_times[2]
+    udds = RUNS.index(("UDDS", "ros2", 1e-2))
     table = "\n".join(lines)
-    summary = (f"Each car at the step it needs (the complete car's fuel rail at 10 µs, the proper car at 1 ms, where "
-               f"its outputs agree with its 10 µs run to NRMSE 1e-3) "
-               f"on profile 3: {own[0]:.2f} s → {own[1]:.2f} s ({own[1] / own[0] - 1:+.1%}; seed 000: 142 s → 12 s, −92 %).")
+    summary = (f"The complete car at its fuel rail's step (10 µs), the proper car at 1 ms, "
+               f"on profile 3: {own[0]:.2f} s → {own[1]:.2f} s ({own[1] / own[0] - 1:+.1%}; seed 000: 142 s → 12 s, −92 %). "
+               f"Over UDDS at ROS2 10 ms, the plain sedan's default and the proper car's: proper "
+               f"{_cell(proper_times[udds])} s against the plain sedan's {_cell(plain_times[udds])} s"
+               + (f" ({proper_times[udds] / plain_times[udds]:.2f}×)." if proper_times[udds] and plain_times[udds]
+                  else "."))
     print(table)
     print(summary)
     if not args.no_docs:
@@ -81,11 +92,11 @@ def main() -> int:
                 f"the generated right-hand side (closed-loop car); time: the best of 3 runs (one for the 10 µs and UDDS "
                 f"runs), compiled beforehand, profile 3 open loop (30 s), UDDS closed loop (1369 s). Seed 000 reports "
                 f"−86 % operations and −92 % simulation time for its reduction of 65 elements to 22.\n\n{table}\n\n"
-                f"{summary}\n\nBoth cars spend most of their time at the sequential injectors' events (about 185 a "
-                f"second, each located by regula falsi): the seed keeps the injector valves for physical meaning, and "
-                f"with them neither car comes near FASTSim's 8–14 ms for UDDS (the plain `sedan`, mean-value fuelling, "
-                f"takes 0.59 s: docs/benchmarks-vehicle.md). The reduction itself is docs/reduction.md, \"The complete "
-                f"vehicle\".\n")
+                f"{summary}\n\nThe complete car stops at its four sequential injectors' events (about 185 a second, "
+                f"each located by regula falsi); the proper car meters the fuel as their mean (θ_on/720: "
+                f"docs/reduction.md, \"Averaging a switched part\"), so it takes the plain sedan's steps. The "
+                f"change row compares the complete and the proper car; the plain sedan (no fuel system, 19 states) "
+                f"is the reference of issue 17. The reduction itself is docs/reduction.md, \"The complete vehicle\".\n")
         (REPO / "docs" / "benchmarks-vehicle-reduction.md").write_text(text, encoding="utf-8")
         print("wrote docs/benchmarks-vehicle-reduction.md", file=sys.stderr)
     return 0

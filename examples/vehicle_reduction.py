@@ -16,6 +16,7 @@ from powerbond.reduction.vehicle import OUTPUTS, PINNED, operations, proper_vehi
 from powerbond.vehicles.run import constant_grade, simulate_vehicle
 
 CHOSEN = 0.98     # the threshold of the proper car: the seed's, and the last that keeps every shift
+METHOD, STEP = "ros2", 0.01   # the proper car's default, the plain sedan's (docs/benchmarks-vehicle-reduction.md)
 PROPER = Path(__file__).resolve().parent.parent / "src" / "powerbond" / "vehicles" / "sedan_proper.yaml"
 
 
@@ -40,8 +41,8 @@ def scenario_table(removed) -> str:
             "engine speed NRMSE | manifold pressure NRMSE |", "|---|---|---|---|---|---|---|"]
     for label, cycle, road in (("UDDS", "udds", None), ("HWFET", "hwfet", None), ("UDDS, 3 % grade", "udds", 0.03)):
         grade = constant_grade(road) if road else None
-        _, full, s_full = simulate_vehicle("sedan-complete", cycle, dt=1e-3, road=grade)
-        _, proper, s_proper = simulate_vehicle("sedan-proper", cycle, dt=1e-3, road=grade)
+        _, full, s_full = simulate_vehicle("sedan-complete", cycle, method="euler-si", dt=1e-3, road=grade)
+        _, proper, s_proper = simulate_vehicle("sedan-proper", cycle, method="euler-si", dt=1e-3, road=grade)
         nrmse = []
         for name in ("engine_speed", "manifold_pressure"):
             y, z = np.asarray(full[name]), np.asarray(proper[name])
@@ -87,6 +88,8 @@ if __name__ == "__main__":
     print(experiment_table(reduction))
     chosen = reduction.candidate(CHOSEN)
     print(f"\nremoved at {CHOSEN:g}: {', '.join(chosen.removed)}")
+    for averaging in reduction.averagings:
+        print(averaging.line())
     print(f"shifts of the complete car [s]: {', '.join(f'{t:.3f}' for t in reduction.shifts)}")
     for c in reduction.candidates:
         if c.changes_shifts:
@@ -96,9 +99,10 @@ if __name__ == "__main__":
         figure(reduction, args.figure)
     if args.write:
         PROPER.write_text(proper_vehicle_text(
-            "sedan-complete", chosen.removed, name="sedan_proper",
+            "sedan-complete", chosen.removed, averaged=reduction.averaged, name="sedan_proper", method=METHOD, dt=STEP,
             description=(f"The proper sedan: sedan-complete reduced by MORA under profile 3 to {chosen.retained:.4f} of its "
-                         f"activity (threshold {CHOSEN:g}); removed: {', '.join(chosen.removed)}")), encoding="utf-8")
+                         f"activity (threshold {CHOSEN:g}); averaged: {', '.join(reduction.averaged) or 'nothing'}; "
+                         f"removed: {', '.join(chosen.removed)}")), encoding="utf-8")
         print(f"\nwrote {PROPER}")
     if PROPER.is_file():
         print("\n" + scenario_table(chosen.removed))

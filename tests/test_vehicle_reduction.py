@@ -52,6 +52,35 @@ def test_the_built_in_proper_sedan_is_that_reduction(experiment):
     text = vehicle_path("sedan-proper").read_text()
     removed = text.split("removed: ", 1)[1].splitlines()[0].split(", ")
     assert set(removed) == set(experiment.candidate(0.98).removed)
+    averaged = text.split("averaged: ", 1)[1].split(";")[0].split(", ")
+    assert averaged == list(experiment.averaged) == [f"engine.fuel.inj{k}.open" for k in range(1, 5)]
+
+
+def test_the_injectors_ripple_is_negligible_and_the_proper_car_meters_their_mean(experiment):
+    """Each needle's ripple is a few 1e-6 of the car's activity (the valves pass a watt, the car tens
+    of kW); the proper car keeps the valves but has none of their events, nor their crank angle."""
+    for record in experiment.averagings:
+        assert record.applied and 0 < record.share < 1e-4
+    graph = load_vehicle(vehicle_path("sedan-proper")).graph
+    assert not [name for name in graph.events if ".inj" in name]
+    assert "engine.fuel.crank" not in graph.signals
+    assert all(f"engine.fuel.inj{k}.valve" in graph.elements for k in range(1, 5))
+    reduced = experiment.candidate(0.98).result
+    assert not [name for _, name in reduced.events if ".inj" in name]
+
+
+def test_the_proper_sedan_needs_no_numerical_damping():
+    """Without the struts' dampers (pinned since) the body's 1.2 Hz mode grew at a locked 4th-gear
+    cruise of UDDS (256 s) under ROS2 at 2.5 ms, which adds almost no damping: the engine ran backwards
+    by 356 s. The proper car follows the first 300 s there with its engine turning forwards."""
+    from powerbond.vehicles.cycles import Cycle, load_cycle
+
+    udds = load_cycle("udds")
+    keep = udds.time <= 300
+    _, result, summary = simulate_vehicle("sedan-proper", Cycle("udds_300", udds.time[keep], udds.speed[keep]),
+                                          method="ros2", dt=2.5e-3, energy=False)
+    assert summary.followed
+    assert np.min(np.asarray(result["engine_speed"])) > 50
 
 
 def test_the_proper_sedan_follows_a_cycle_like_the_complete_one(tmp_path):

@@ -206,9 +206,12 @@ def activity(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs,
 @click.option("--outputs", help="Comma-separated signals to compare (default: kept I flows and C efforts).")
 @click.option("--out", type=OutputFile(*MODEL_SUFFIXES), required=True, help="The reduced model file (.yaml).")
 @click.option("--report", type=OutputFolder(), help="Write DIR/report.md and overlay figures.")
+@click.option("--average-below", type=click.FloatRange(0, 1), default=1e-3, show_default=True,
+              help="Replace a switched variable that declares its mean by that mean when its ripple is at most "
+                   "this share of the activity; 0: never (docs/reduction.md).")
 @guarded
 def reduce(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, keeps, pins, outputs, out,
-           report):
+           report, average_below):
     """Reduce MODEL by MORA: remove the least active elements while the kept activity stays >= --keep."""
     from pathlib import Path
 
@@ -218,7 +221,8 @@ def reduce(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, b
     settings = _run_settings(loaded, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
     chosen = [s.strip() for s in outputs.split(",") if s.strip()] if outputs else None
     sweep = reduce_sweep(loaded, keeps=keeps, pinned=pins, outputs=chosen, out=Path(out),
-                         report=Path(report) if report else None, t_end=settings.pop("t_end"), settings=settings)
+                         report=Path(report) if report else None, t_end=settings.pop("t_end"), settings=settings,
+                         average_below=average_below)
     click.echo(sweep.summary)
     if sweep.report:
         click.echo(f"report → {sweep.report}")

@@ -349,6 +349,8 @@ class BondGraph:
                 check(sig.initial, f"signal '{name}', initial", sig.line, constant=True)
         for name, variable in self.discrete.items():
             check(variable.initial, f"discrete variable '{name}'", variable.line, constant=True)
+            if variable.mean is not None:
+                check(variable.mean, f"discrete variable '{name}', mean", variable.line)
         targets = self.state_targets()
         for name, event in self.events.items():
             where = f"event '{name}'"

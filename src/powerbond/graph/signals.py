@@ -2,7 +2,9 @@
 
 * A :class:`Signal` is a named expression (``error: v_ref - body.f``) or, with ``state=True``, an
   extra state whose rate is the expression (``integral: {der: error}``: d integral/dt = error).
-* A :class:`Discrete` variable keeps its value between events (``gear: 1``).
+* A :class:`Discrete` variable keeps its value between events (``gear: 1``); it may declare its
+  ``mean``, its average over the cycle of events that switch it (an injector's duty θ_on/720),
+  which a mean-value model puts in its place (:mod:`powerbond.reduction.averaging`).
 * An :class:`Event` fires when its condition crosses zero (``direction`` "rising": from below to
   zero or above, "falling", or "both"; a comparison ``a > b`` means a − b rising, ``a < b`` means
   b − a rising), located by the solver; when its guard holds there, its assignments change
@@ -36,11 +38,13 @@ class Signal:
 
 @dataclass(frozen=True)
 class Discrete:
-    """A variable changed only by events; ``initial`` is an expression of parameters."""
+    """A variable changed only by events; ``initial`` is an expression of parameters; ``mean``
+    (optional, any expression) its average over one cycle of the events that switch it."""
 
     name: str
     initial: Expr
     line: int | None = None
+    mean: Expr | None = None
 
 
 @dataclass(frozen=True)
@@ -90,8 +94,9 @@ def state(name: str, der, *, initial=0.0, line: int | None = None) -> Signal:
     return Signal(name, as_expr(der), state=True, initial=as_expr(initial), line=line)
 
 
-def discrete(name: str, initial, *, line: int | None = None) -> Discrete:
-    return Discrete(name, as_expr(initial), line=line)
+def discrete(name: str, initial, *, mean=None, line: int | None = None) -> Discrete:
+    """``discrete("gear", 1)``; ``discrete("open", 0, mean="theta_on/720")`` for a switched variable."""
+    return Discrete(name, as_expr(initial), line=line, mean=None if mean is None else as_expr(mean))
 
 
 def event(name: str, when, assignments: dict, *, direction: str = "rising", guard=None,

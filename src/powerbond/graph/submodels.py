@@ -226,7 +226,8 @@ def _copy(parent: BondGraph, prefix: str, sub: BondGraph, overrides: dict[str, E
         parent.add_signal(Signal(named(signal.name), rename(signal.expr), signal.state,
                                  None if signal.initial is None else rename(signal.initial), signal.line))
     for variable in sub.discrete.values():
-        parent.add_discrete(Discrete(named(variable.name), rename(variable.initial), variable.line))
+        parent.add_discrete(Discrete(named(variable.name), rename(variable.initial), variable.line,
+                                     None if variable.mean is None else rename(variable.mean)))
     for element in sub.elements.values():
         parent.add(Element(named(element.name), element.kind,
                            {law: rename(expr) for law, expr in element.laws.items()}, element.line))

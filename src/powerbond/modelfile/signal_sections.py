@@ -17,6 +17,7 @@ own checks (:meth:`~powerbond.graph.BondGraph.problems`). Formats (docs/model-fi
       integral: {der: error, initial: 0}                         # an extra state
     discrete:
       gear: 1                                                    # a number or an expression of parameters
+      open: {initial: 0, mean: theta_on/720}                     # and its mean over its cycle of events
     events:
       upshift: {when: body.f > v_up, if: gear == 1, do: {gear: 2}}
       stop:    {when: t - 5, direction: rising}                  # no do: the solver stops there
@@ -45,6 +46,7 @@ if TYPE_CHECKING:
 TABLE_KEYS = ("x", "y", "values", "file", "column", "grid")
 INPUT_KEYS = ("file", "column", "time", "t", "values")
 STATE_KEYS = ("der", "initial")
+DISCRETE_KEYS = ("initial", "mean")
 EVENT_KEYS = ("when", "direction", "if", "do")
 
 
@@ -268,19 +270,30 @@ def signals_section(node: Node, build: Build) -> None:
 
 
 def discrete_section(node: Node, build: Build) -> None:
-    """``NAME: value``: a variable kept between events; its initial value a number or expression of parameters."""
-    if not _section_map(node, build, "discrete", "name: initial value"):
+    """``NAME: value``: a variable kept between events; its initial value a number or expression of
+    parameters. ``NAME: {initial: value, mean: expression}`` also declares its mean over one cycle of
+    the events that switch it (for mean-value reduction, docs/reduction.md)."""
+    if not _section_map(node, build, "discrete", "name: initial value or name: {initial: …, mean: …}"):
         return
     build.duplicates(node, "discrete variable")
     for entry in node.unique():
         where = f"discrete variable '{entry.key}'"
-        if isinstance(entry.value, Map):
-            build.problem("must be its initial value (a number or an expression of parameters), not a mapping",
-                          where, entry.line)
+        value = entry.value
+        if not isinstance(value, Map):
+            build.graph.add_discrete(Discrete(entry.key, build.expression(value, where, what="an initial value"),
+                                              line=entry.line))
+            continue
+        good = _keys(value, DISCRETE_KEYS, where, build)
+        if good and "initial" not in value:
+            build.problem("needs initial: (its value at t = 0: {initial: value, mean: expression})", where, entry.line)
+            good = False
+        if not good:
             build.graph.add_discrete(Discrete(entry.key, Number(0.0), line=entry.line))  # a stand-in for its uses
             continue
-        build.graph.add_discrete(Discrete(entry.key, build.expression(entry.value, where, what="an initial value"),
-                                          line=entry.line))
+        mean = build.expression(value.get("mean"), f"{where}, mean", what="a mean") if "mean" in value else None
+        build.graph.add_discrete(Discrete(entry.key, build.expression(value.get("initial"), f"{where}, initial",
+                                                                      what="an initial value"),
+                                          line=entry.line, mean=mean))
 
 
 # -- events ---------------------------------------------------------------------------------

@@ -47,7 +47,9 @@ def dumps_graph(graph: BondGraph, settings: SimulationSettings | None = None, *,
                 lines.append(f"  {_key(name)}: {_expr(signal.expr)}")
     if graph.discrete:
         lines.append("discrete:")
-        lines += [f"  {_key(name)}: {_expr(variable.initial)}" for name, variable in graph.discrete.items()]
+        lines += [f"  {_key(name)}: {_expr(variable.initial)}" if variable.mean is None else
+                  f"  {_key(name)}: {{initial: {_expr(variable.initial)}, mean: {_expr(variable.mean)}}}"
+                  for name, variable in graph.discrete.items()]
     lines.append("elements:" if graph.elements else "elements: {}")
     for name, element in graph.elements.items():
         laws = "".join(f", {law}: {_expr(expr)}" for law, expr in element.laws.items())

@@ -22,8 +22,9 @@ class Row:
     error: str = ""
 
 
-def summary_text(name: str, complete: Row, rows: list[Row], pinned, protected) -> str:
-    """The printed table: complete model first, one line per threshold."""
+def summary_text(name: str, complete: Row, rows: list[Row], pinned, protected, averagings=()) -> str:
+    """The printed table: complete model first, one line per threshold; then the switched variables
+    every reduced model averages."""
     lines = [f"{name}: MORA reduction (pinned: {', '.join(pinned) or 'none'}"
              + (f"; used by expressions, kept: {', '.join(protected)}" if protected else "") + ")",
              f"{'model':<24} {'retained':>9} {'elements':>9} {'states':>7} {'ops':>7} {'time [s]':>9}  removed"]
@@ -35,11 +36,12 @@ def summary_text(name: str, complete: Row, rows: list[Row], pinned, protected) -
             lines.append(f"  failed: {row.error}")
         for a in row.agreements:
             lines.append(f"  {a.output:<22} NRMSE {a.nrmse:.3g}  R² {a.r2:.6f}  max error {a.max_error:.3g}")
+    lines += [f"every reduced model: {averaging.line()}" for averaging in averagings]
     return "\n".join(lines)
 
 
 def write_report(directory: Path, name: str, complete: Row, rows: list[Row], runs: dict, outputs: list[str],
-                 pinned, protected) -> Path:
+                 pinned, protected, averagings=()) -> Path:
     """``directory/report.md`` and ``directory/<output>.png`` (complete vs each reduced model)."""
     import matplotlib
 
@@ -50,6 +52,7 @@ def write_report(directory: Path, name: str, complete: Row, rows: list[Row], run
     text = [f"# MORA reduction of {name}", "",
             f"Pinned: {', '.join(pinned) or 'none'}." + (f" Kept because expressions use them: {', '.join(protected)}."
                                                         if protected else ""), "",
+            *(f"Every reduced model: {averaging.line()}." for averaging in averagings), "",
             "| model | retained activity | elements | states | operations | simulation [s] | removed |",
             "|---|---|---|---|---|---|---|"]
     for row in [complete, *rows]:

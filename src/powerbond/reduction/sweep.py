@@ -1,5 +1,7 @@
 """``powerbond reduce``: MORA at one or several thresholds, each reduced model written, loaded back,
-simulated and compared with the complete one under the same scenario."""
+simulated and compared with the complete one under the same scenario. A switched variable whose
+ripple is at most ``average_below`` of the activity is replaced by its mean in every reduced model
+(:mod:`powerbond.reduction.averaging`)."""
 
 from __future__ import annotations
 
@@ -9,6 +11,7 @@ from pathlib import Path
 from powerbond.errors import ModelError, Problem, SimulationError
 from powerbond.graph import Kind
 
+from .averaging import average, judged_activity
 from .compare import agreement, operation_count, timed_run
 from .mora import breaking_removal, reduce_model
 from .report import Row, summary_text, write_report
@@ -41,12 +44,13 @@ def output_path(out: Path, keep: float, *, several: bool) -> Path:
 
 
 def reduce_sweep(model, *, keeps, pinned=(), outputs=None, out: Path, report: Path | None = None,
-                 t_end: float | None = None, settings: dict) -> Sweep:
+                 t_end: float | None = None, settings: dict, average_below: float = 1e-3) -> Sweep:
     """Reduce ``model`` at every threshold of ``keeps``; ``settings`` are ``Model.simulate``'s options."""
     from powerbond.modelfile.writer import dumps_graph
     from powerbond.simulation.model import load
 
-    activity = model.activity(t_end, **settings)
+    activity, averagings, _ = judged_activity(model, t_end, threshold=average_below, settings=settings)
+    averaged = [a.variable for a in averagings if a.applied]
     seconds, complete_run = timed_run(model, t_end, **settings)
     ranked = [name for name, _, _ in activity.elements]
     complete = Row(1.0, "complete", 1.0, (), len(model.graph.elements), len(model.equations().state_names),
@@ -61,9 +65,11 @@ def reduce_sweep(model, *, keeps, pinned=(), outputs=None, out: Path, report: Pa
     rows, runs = [], {"complete": complete_run}
     for reduction in reductions:
         path = output_path(out, reduction.keep, several=len(keeps) > 1)
-        header = (f"{reduction.graph.description}\nWritten by powerbond reduce; removal rules: docs/conventions.md §7.")
+        graph = average(reduction.graph, averaged) if averaged else reduction.graph
+        header = "\n".join([reduction.graph.description, *(a.line() for a in averagings if a.applied),
+                             "Written by powerbond reduce; removal and averaging rules: docs/conventions.md §7."])
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(dumps_graph(reduction.graph, model.settings, header=header), encoding="utf-8")
+        path.write_text(dumps_graph(graph, model.settings, header=header), encoding="utf-8")
         row = Row(reduction.keep, str(path), reduction.retained, reduction.removed, len(reduction.graph.elements),
                   0, 0, float("nan"))
         rows.append(row)
@@ -82,6 +88,7 @@ def reduce_sweep(model, *, keeps, pinned=(), outputs=None, out: Path, report: Pa
         row.agreements = [agreement(name, complete_run[name], run[name]) for name in chosen
                           if name in run.columns(bonds=True)]
     written = write_report(report, model.name, complete, rows, runs, chosen, pinned,
-                           reductions[0].protected if reductions else ()) if report else None
-    summary = summary_text(model.name, complete, rows, pinned, reductions[0].protected if reductions else ())
+                           reductions[0].protected if reductions else (), averagings) if report else None
+    summary = summary_text(model.name, complete, rows, pinned, reductions[0].protected if reductions else (),
+                           averagings)
     return Sweep(complete, rows, summary, written)

@@ -7,6 +7,10 @@ follows cycles: :func:`proper_vehicle_text` writes it as a flat model file that
 ``powerbond vehicle simulate --vehicle FILE`` runs over cycles and on pedals (docs/reduction.md,
 "The complete vehicle").
 
+The injectors' needles are switched variables with a declared mean (θ_on/720): their ripple is
+judged on the same run and, where it is at most ``average_below`` of the activity, every reduced
+car meters the fuel as a mean value (:mod:`powerbond.reduction.averaging`): no injector events.
+
 A reduction *changes a shift* when the reduced car's gearbox events differ from the complete car's
 in number or by more than ``shift_tolerance`` seconds (the seed: "any further removal changed
 gear-shift times").
@@ -14,19 +18,19 @@ gear-shift times").
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from powerbond.equations import derive_equations
 from powerbond.errors import ModelError
 from powerbond.modelfile import loads_graph
 from powerbond.modelfile.writer import dumps_graph
-from powerbond.simulation.activity import rank
 from powerbond.simulation.model import Model
 from powerbond.vehicles.run import vehicle_path
 from powerbond.vehicles.scenarios import load_pedals
 from powerbond.vehicles.slots import load_vehicle, vehicle_text
 
+from .averaging import Averaging, average, judged_activity
 from .compare import Agreement, agreement, operation_count
 from .eliminate import remove_elements
 from .mora import breaking_removal, reduce_model
@@ -47,6 +51,10 @@ PINNED = {
     **{f"engine.fuel.inj{k}.valve": _INJECTORS for k in range(1, 5)},
     "engine.fuel.damper.spring": "the pulsation damper's spring sets the rail pressure (seed 000)",
     "engine.manifold.air": _FILLING, "engine.core.filling_valves": _FILLING, "engine.throttle_body.plate": _FILLING,
+    "body.damper_f": "without the struts' dampers the body's heave and pitch are undamped, and through the front tyres' "
+                     "load (it follows the struts) the 1.2 Hz mode grows at a locked 4th-gear cruise: the car diverges "
+                     "over UDDS at 256 s with ROS2 at 2.5 ms, and only a dissipative integrator (euler-si) hid it",
+    "body.damper_r": "as body.damper_f",
     "wheel_left.brakes": "profile 3 never brakes; a car that follows cycles must",
     "wheel_right.brakes": "profile 3 never brakes; a car that follows cycles must",
     "tyre_left.sliding": _SLIP, "tyre_right.sliding": _SLIP,
@@ -97,6 +105,12 @@ class VehicleReduction:
     activity: object
     shifts: tuple[float, ...]
     candidates: list[Candidate]
+    averagings: tuple[Averaging, ...] = ()
+
+    @property
+    def averaged(self) -> tuple[str, ...]:
+        """The switched variables every reduced car replaces by their means."""
+        return tuple(a.variable for a in self.averagings if a.applied)
 
     def candidate(self, keep: float) -> Candidate:
         return next(c for c in self.candidates if c.keep == keep)
@@ -117,20 +131,22 @@ def shift_change(complete: tuple[float, ...], reduced: tuple[float, ...], *, tol
 
 def reduce_vehicle(vehicle: str = "sedan-complete", profile: str | Path = "profile3", *, keeps=(0.99, 0.98, 0.97),
                    pinned=tuple(PINNED), method: str = "euler-si", dt: float = 1e-5, output_dt: float = 0.01,
-                   shift_tolerance: float = 0.05) -> VehicleReduction:
+                   shift_tolerance: float = 0.05, average_below: float = 1e-3) -> VehicleReduction:
     """MORA on ``vehicle`` driven open loop by ``profile``: rank, reduce at every threshold of
-    ``keeps`` (``pinned`` never removed), run each reduced car on the same profile and compare."""
+    ``keeps`` (``pinned`` never removed), average the switched variables whose ripple is at most
+    ``average_below`` of the activity, run each reduced car on the same profile and compare."""
     pedals = load_pedals(profile)
     complete = load_vehicle(vehicle_path(vehicle), open_loop=True)
     settings = dict(method=method, dt=dt, output_dt=output_dt, inputs=pedals.inputs())
-    complete_result = complete.simulate(pedals.duration, activity="elements", **settings)
-    activity = rank(complete, complete_result)
+    activity, averagings, complete_result = judged_activity(complete, pedals.duration, threshold=average_below,
+                                                            settings=settings)
+    averaged = [a.variable for a in averagings if a.applied]
     shifts = shift_times(complete_result)
     candidates, protected = [], ()
     for keep in keeps:
         reduction, structural = _derivable(complete, activity, keep=keep, pinned=list(pinned))
         protected = reduction.protected
-        reduced = Model(reduction.graph, settings=complete.settings)
+        reduced = Model(average(reduction.graph, averaged) if averaged else reduction.graph, settings=complete.settings)
         result = reduced.simulate(pedals.duration, **settings)
         candidate = Candidate(keep, reduction.retained, reduction.removed, tuple(structural), reduced, result,
                               [agreement(name, complete_result[name], result[name]) for name in OUTPUTS],
@@ -138,7 +154,7 @@ def reduce_vehicle(vehicle: str = "sedan-complete", profile: str | Path = "profi
         candidate.shift_change = shift_change(shifts, candidate.shifts, tolerance=shift_tolerance)
         candidates.append(candidate)
     return VehicleReduction(vehicle, pedals.name, tuple(pinned), protected, complete, complete_result, activity,
-                            shifts, candidates)
+                            shifts, candidates, tuple(averagings))
 
 
 def _derivable(model, activity, *, keep: float, pinned: list[str]):
@@ -157,15 +173,20 @@ def _derivable(model, activity, *, keep: float, pinned: list[str]):
         structural.append(culprit)
 
 
-def proper_vehicle_text(vehicle: str, removed, *, name: str, description: str) -> str:
-    """The closed-loop ``vehicle`` (its driver follows cycles) with the elements ``removed``, as a
-    flat model file: the proper vehicle."""
+def proper_vehicle_text(vehicle: str, removed, *, averaged=(), name: str, description: str,
+                        method: str | None = None, dt: float | None = None) -> str:
+    """The closed-loop ``vehicle`` (its driver follows cycles) with the elements ``removed`` and the
+    switched variables ``averaged`` replaced by their means, as a flat model file: the proper vehicle
+    (its default ``method`` and step ``dt`` where given, else ``vehicle``'s)."""
     path = vehicle_path(vehicle)
     graph, settings = loads_graph(vehicle_text(path), base_dir=path.parent, source=str(path))
+    settings = replace(settings, method=method or settings.method, dt=dt or settings.dt)
     reduced = remove_elements(graph, list(removed), name=name)
+    if averaged:
+        reduced = average(reduced, list(averaged))
     reduced.description = description
     header = (f"{description}\nWritten by powerbond.reduction.vehicle.proper_vehicle_text (examples/vehicle_reduction.py); "
-              "removal rules: docs/conventions.md §7.")
+              "removal and averaging rules: docs/conventions.md §7.")
     return dumps_graph(reduced, settings, header=header)
 
 

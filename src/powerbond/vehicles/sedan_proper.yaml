@@ -1,7 +1,7 @@
-# The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.rail3.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, body.damper_f, body.damper_r, engine.fuel.rail1.compliance, final_drive.damping_right, final_drive.damping_left, final_drive.drag
-# Written by powerbond.reduction.vehicle.proper_vehicle_text (examples/vehicle_reduction.py); removal rules: docs/conventions.md §7.
+# The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); averaged: engine.fuel.inj1.open, engine.fuel.inj2.open, engine.fuel.inj3.open, engine.fuel.inj4.open; removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.rail3.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, engine.fuel.rail1.compliance, final_drive.damping_right, final_drive.damping_left, final_drive.drag
+# Written by powerbond.reduction.vehicle.proper_vehicle_text (examples/vehicle_reduction.py); removal and averaging rules: docs/conventions.md §7.
 name: "sedan_proper"
-description: "The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.rail3.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, body.damper_f, body.damper_r, engine.fuel.rail1.compliance, final_drive.damping_right, final_drive.damping_left, final_drive.drag"
+description: "The proper sedan: sedan-complete reduced by MORA under profile 3 to 0.9898 of its activity (threshold 0.98); averaged: engine.fuel.inj1.open, engine.fuel.inj2.open, engine.fuel.inj3.open, engine.fuel.inj4.open; removed: engine.fuel.rail4.resistance, engine.fuel.rail3.resistance, engine.fuel.rail2.resistance, engine.fuel.back.compliance, engine.fuel.supply.inertance, engine.fuel.regulator.mass, engine.fuel.supply.compliance, engine.fuel.rail2.compliance, engine.fuel.rail3.compliance, engine.fuel.supply.friction, engine.fuel.back.inertance, engine.fuel.rail4.compliance, engine.fuel.back.friction, engine.fuel.rail1.resistance, engine.fuel.rail1.compliance, final_drive.damping_right, final_drive.damping_left, final_drive.drag"
 parameters:
   engine.V_d: "0.001998"
   engine.eta_v: "0.95"
@@ -312,10 +312,8 @@ signals:
   engine.core.fuel_rate: "engine.core.fuel_supply"
   engine.core.fuel_used: {der: "engine.core.fuel_rate", initial: "0"}
   engine.core.eta_i: "0.558 * (1 - 2.092 * max(engine.core.w, engine.core.w_min)**-0.36) - 0.015"
-  engine.fuel.w: "engine.core.w"
   engine.fuel.air_rate: "engine.core.air_rate"
   engine.fuel.manifold: "engine.manifold.pressure - engine.p_atm"
-  engine.fuel.crank: {der: "engine.fuel.w * 180 / pi", initial: "engine.fuel.crank_0"}
   engine.fuel.theta_on: "360 * engine.fuel.air_rate / (engine.fuel.n_s * engine.fuel.AFR * engine.fuel.m_inj)"
   engine.fuel.rail_dp: "engine.fuel.regulator.chamber.e - engine.fuel.manifold"
   engine.fuel.supply_flow: "engine.fuel.supply.column.f"
@@ -324,16 +322,12 @@ signals:
   engine.fuel.injected_mass_rate: "engine.fuel.rho * engine.fuel.injected"
   engine.fuel.injected_mass: {der: "engine.fuel.injected_mass_rate", initial: "0"}
   engine.fuel.tank.volume: {der: "-engine.fuel.tank.pressure.f", initial: "engine.fuel.tank.V_0"}
-  engine.fuel.inj1.crank: "engine.fuel.crank"
   engine.fuel.inj1.theta_on: "engine.fuel.theta_on"
   engine.fuel.inj1.manifold: "engine.fuel.manifold"
-  engine.fuel.inj2.crank: "engine.fuel.crank"
   engine.fuel.inj2.theta_on: "engine.fuel.theta_on"
   engine.fuel.inj2.manifold: "engine.fuel.manifold"
-  engine.fuel.inj3.crank: "engine.fuel.crank"
   engine.fuel.inj3.theta_on: "engine.fuel.theta_on"
   engine.fuel.inj3.manifold: "engine.fuel.manifold"
-  engine.fuel.inj4.crank: "engine.fuel.crank"
   engine.fuel.inj4.theta_on: "engine.fuel.theta_on"
   engine.fuel.inj4.manifold: "engine.fuel.manifold"
   engine.fuel.regulator.reference: "engine.fuel.manifold"
@@ -348,6 +342,7 @@ signals:
   gearbox.ratio: "gearbox.ratio_from + (gearbox.ratio_to - gearbox.ratio_from) * clamp((t - gearbox.last_shift) / gearbox.t_shift, 0, 1)"
   gearbox.lockup: "gearbox.locking"
   final_drive.input_torque: "0"
+  final_drive.axle_torque: "final_drive.shaft_left.e + final_drive.shaft_right.e"
   wheel_left.brake: "driver.brake"
   wheel_right.brake: "driver.brake"
   tyre_left.vehicle_speed: "vehicle_speed"
@@ -371,11 +366,11 @@ signals:
   driver.force_demand: "driver.m_eq * (driver.a_ref + driver.K_p * driver.speed_error + driver.K_i * driver.error_integral) + driver.F_0 * tanh(driver.v_ref / 0.1) + driver.F_1 * driver.v_ref + driver.F_2 * driver.v_ref * abs(driver.v_ref)"
   driver.throttle: "clamp(driver.force_demand / (driver.T_est * driver.TR_est * driver.ratio * driver.R_FD / driver.r_w), 0, 1)"
   driver.brake: "max(clamp(-driver.force_demand / driver.F_brake_max, 0, 1), driver.hold if driver.v_ref < 0.01 and driver.a_ref <= 0 else 0)"
+  engine.fuel.inj1.open: "clamp(engine.fuel.inj1.theta_on / 720, 0, 1)"
+  engine.fuel.inj2.open: "clamp(engine.fuel.inj2.theta_on / 720, 0, 1)"
+  engine.fuel.inj3.open: "clamp(engine.fuel.inj3.theta_on / 720, 0, 1)"
+  engine.fuel.inj4.open: "clamp(engine.fuel.inj4.theta_on / 720, 0, 1)"
 discrete:
-  engine.fuel.inj1.open: "0"
-  engine.fuel.inj2.open: "0"
-  engine.fuel.inj3.open: "0"
-  engine.fuel.inj4.open: "0"
   gearbox.gear: "1"
   gearbox.gear_from: "1"
   gearbox.ratio_from: "gearbox.r1"
@@ -488,10 +483,14 @@ elements:
   body.pitching: {type: "1"}
   body.pitch_inertia: {type: "I", inertia: "body.J_y"}
   body.mount_f: {type: "0"}
+  body.strut_f: {type: "1"}
   body.spring_f: {type: "C", stiffness: "body.k_f", q0: "body.q_f0 - (body.z_0 + body.a * body.theta_0)"}
+  body.damper_f: {type: "R", resistance: "body.c_f"}
   body.lever_f: {type: "TF", ratio: "1 / body.a"}
   body.mount_r: {type: "0"}
+  body.strut_r: {type: "1"}
   body.spring_r: {type: "C", stiffness: "body.k_r", q0: "body.q_r0 - (body.z_0 - body.b * body.theta_0)"}
+  body.damper_r: {type: "R", resistance: "body.c_r"}
   body.lever_r: {type: "TF", ratio: "-1 / body.b"}
 bonds:
   - [engine.core.crank, converter.impeller]
@@ -569,9 +568,15 @@ bonds:
   - [body.chassis, body.mass]
   - [body.chassis, body.drag]
   - [body.chassis, body.slope]
+  - [body.mount_f, body.strut_f]
+  - [body.strut_f, body.spring_f]
+  - [body.strut_f, body.damper_f]
   - [body.mount_f, body.heaving]
   - [body.mount_f, body.lever_f]
   - [body.lever_f, body.pitching]
+  - [body.mount_r, body.strut_r]
+  - [body.strut_r, body.spring_r]
+  - [body.strut_r, body.damper_r]
   - [body.mount_r, body.heaving]
   - [body.mount_r, body.lever_r]
   - [body.lever_r, body.pitching]
@@ -602,20 +607,10 @@ bonds:
   - [tyre_left.rim_side, tyre_left.tread]
   - [tyre_right.rim_side, tyre_right.rolling]
   - [tyre_right.rim_side, tyre_right.tread]
-  - [body.mount_f, body.spring_f]
-  - [body.mount_r, body.spring_r]
   - [engine.manifold.plenum, engine.core.filling_valves]
 events:
-  engine.fuel.inj1.opening: {when: "sin(pi * (engine.fuel.inj1.crank - engine.fuel.inj1.theta_B + engine.fuel.inj1.theta_on / 2) / 360)", do: {engine.fuel.inj1.open: "1"}}
-  engine.fuel.inj1.closing: {when: "sin(pi * (engine.fuel.inj1.crank - engine.fuel.inj1.theta_B - engine.fuel.inj1.theta_on / 2) / 360)", do: {engine.fuel.inj1.open: "0"}}
-  engine.fuel.inj2.opening: {when: "sin(pi * (engine.fuel.inj2.crank - engine.fuel.inj2.theta_B + engine.fuel.inj2.theta_on / 2) / 360)", do: {engine.fuel.inj2.open: "1"}}
-  engine.fuel.inj2.closing: {when: "sin(pi * (engine.fuel.inj2.crank - engine.fuel.inj2.theta_B - engine.fuel.inj2.theta_on / 2) / 360)", do: {engine.fuel.inj2.open: "0"}}
-  engine.fuel.inj3.opening: {when: "sin(pi * (engine.fuel.inj3.crank - engine.fuel.inj3.theta_B + engine.fuel.inj3.theta_on / 2) / 360)", do: {engine.fuel.inj3.open: "1"}}
-  engine.fuel.inj3.closing: {when: "sin(pi * (engine.fuel.inj3.crank - engine.fuel.inj3.theta_B - engine.fuel.inj3.theta_on / 2) / 360)", do: {engine.fuel.inj3.open: "0"}}
-  engine.fuel.inj4.opening: {when: "sin(pi * (engine.fuel.inj4.crank - engine.fuel.inj4.theta_B + engine.fuel.inj4.theta_on / 2) / 360)", do: {engine.fuel.inj4.open: "1"}}
-  engine.fuel.inj4.closing: {when: "sin(pi * (engine.fuel.inj4.crank - engine.fuel.inj4.theta_B - engine.fuel.inj4.theta_on / 2) / 360)", do: {engine.fuel.inj4.open: "0"}}
   gearbox.upshift: {when: "min(gearbox.vehicle_speed - gearbox.up(gearbox.gear, gearbox.shift_pedal), t - gearbox.last_shift - gearbox.t_hold) > 0", if: "gearbox.gear < 4", do: {gearbox.locking: "0", gearbox.gear_from: "gearbox.gear", gearbox.gear: "gearbox.gear + 1", gearbox.ratio_from: "gearbox.ratio", gearbox.ratio_to: "gearbox.r2 if gearbox.gear == 1 else gearbox.r3 if gearbox.gear == 2 else gearbox.r4", gearbox.last_shift: "t"}}
   gearbox.downshift: {when: "min(gearbox.down(gearbox.gear, gearbox.shift_pedal) - gearbox.vehicle_speed, t - gearbox.last_shift - gearbox.t_hold) > 0", if: "gearbox.gear > 1", do: {gearbox.locking: "0", gearbox.gear_from: "gearbox.gear", gearbox.gear: "gearbox.gear - 1", gearbox.ratio_from: "gearbox.ratio", gearbox.ratio_to: "gearbox.r1 if gearbox.gear == 2 else gearbox.r2 if gearbox.gear == 3 else gearbox.r3", gearbox.last_shift: "t"}}
   gearbox.lockup_apply: {when: "min(gearbox.gear - 2.5, gearbox.vehicle_speed - gearbox.v_lockup, 0.6 - gearbox.throttle, t - gearbox.last_shift - gearbox.t_shift) > 0", if: "gearbox.locking < 0.5", do: {gearbox.locking: "1"}}
   gearbox.lockup_release: {when: "max(2.5 - gearbox.gear, gearbox.v_lockup - gearbox.vehicle_speed, gearbox.throttle - 0.6) > 0", if: "gearbox.locking > 0.5", do: {gearbox.locking: "0"}}
-simulation: {t_end: 30.0, dt: 0.001, method: "euler-si", output_dt: 0.1}
+simulation: {t_end: 30.0, dt: 0.01, method: "ros2", output_dt: 0.1}

@@ -4,6 +4,8 @@
 #   Q_inj = C_d A_v sqrt(2 (P_R - P_man) / rho)   when |((theta_c - theta_B + 1080) mod 720) - 360| <= theta_on/2
 # The opening and closing are events on the crank angle (docs/events.md); below dp_t the orifice
 # law turns linear, so its slope stays finite at zero pressure difference.
+# Its mean over one engine cycle (720°) is the duty θ_on/720: averaged (docs/reduction.md, "Averaging a
+# switched part"), the valve meters Q_inj θ_on/720 continuously, the rail's pressure still acting back.
 # Signal inputs (given by the parent: submodels `signals:`): crank [deg], theta_on [deg], manifold
 # (manifold pressure above atmosphere [Pa]); alone the injector fires at 800 rpm.
 name: injector
@@ -17,7 +19,7 @@ signals:
   theta_on: 16      # crank angle the injector stays open [deg]
   manifold: -66000  # manifold pressure above atmosphere [Pa]
 discrete:
-  open: 0
+  open: {initial: 0, mean: "clamp(theta_on/720, 0, 1)"}   # open theta_on of every 720 degrees
 events:
   opening: {when: "sin(pi*(crank - theta_B + theta_on/2)/360)", direction: rising, do: {open: 1}}
   closing: {when: "sin(pi*(crank - theta_B - theta_on/2)/360)", direction: rising, do: {open: 0}}

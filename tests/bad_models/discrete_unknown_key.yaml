@@ -1,4 +1,4 @@
-# expect: line 19: discrete variable 'gear': must be its initial value (a number or an expression of parameters), not a mapping
+# expect: line 19: discrete variable 'gear': unknown key 'duty' (allowed: initial, mean)
 name: quarter
 parameters:
   m: 250         # body mass [kg]
@@ -16,4 +16,4 @@ bonds:
   - [wheel, spring]
   - [wheel, damper]
 discrete:
-  gear: {initial: 1}
+  gear: {initial: 1, duty: 0.5}
