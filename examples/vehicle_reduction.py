@@ -90,6 +90,9 @@ if __name__ == "__main__":
     print(f"\nremoved at {CHOSEN:g}: {', '.join(chosen.removed)}")
     for averaging in reduction.averagings:
         print(averaging.line())
+    for c in reduction.candidates:
+        print(f"kept at {c.keep:g} by the reduction itself (its equations or its run broke without them): "
+              f"{', '.join(c.structural) or 'none'}")
     print(f"shifts of the complete car [s]: {', '.join(f'{t:.3f}' for t in reduction.shifts)}")
     for c in reduction.candidates:
         if c.changes_shifts:

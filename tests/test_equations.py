@@ -112,3 +112,22 @@ def test_equations_text_names_elements_like_seed_fig_3_5():
     text = model.equations_text()
     assert "d(body.p)/dt" in text and "d(spring_f.q)/dt" in text and "road_f.f =" in text
     assert "\\dot" in model.equations_text(latex=True)
+
+
+def test_a_loop_through_a_sign_compiles_and_reaches_its_closed_form():
+    """The resistor loop with an offset in R1 (e = R1 f + E sign f, a diode's forward drop): the loop
+    is nonlinear, solved by Newton, and its Jacobian holds sign()'s slope — zero, not the DiracDelta
+    sympy gives (the code printer has none: a reduced car whose removal closed such a loop failed to
+    compile). Steady state: i = (U − E) / (R1 (1 + R3/R2) + R3)."""
+    from pathlib import Path
+
+    from powerbond.modelfile import loads_graph
+
+    text = Path("examples/resistor_loop.yaml").read_text().replace(
+        "r1:     {type: R, resistance: R1}", "r1:     {type: R, effort: \"R1*f + E*sign(f)\"}").replace(
+        "  L: 0.1 ", "  E: 0.7\n  L: 0.1 ")
+    graph, settings = loads_graph(text, source="diode_loop.yaml")
+    assert derive_equations(graph).loops[0].method != "symbolic"
+    result = Model(graph, settings=settings).simulate(0.2, method="rk4", dt=1e-4)
+    U, E, R1, R2, R3, L = 12.0, 0.7, 10.0, 20.0, 5.0, 0.1
+    assert result["coil.f"][-1] == pytest.approx((U - E) / (R1 * (1 + R3 / R2) + R3), rel=1e-6)

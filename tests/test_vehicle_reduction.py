@@ -35,6 +35,16 @@ def test_at_98_percent_the_outputs_agree_and_no_shift_moves(experiment):
     assert operations(chosen.model) < 0.7 * operations(experiment.complete)
 
 
+def test_the_reduction_keeps_by_itself_what_breaks_the_equations_or_the_run(experiment):
+    """Six hand pins fewer: the wheels' inertias and the regulator's valve leave no state equations
+    when removed (breaking_removal), the pump's leakage a car whose run fails (a singular step once
+    the pump's flow has nowhere to go): found, kept and named, none of them pinned."""
+    kept = set(experiment.candidate(0.98).structural)
+    assert kept == {"wheel_left.inertia", "wheel_right.inertia", "engine.fuel.regulator.valve",
+                    "engine.fuel.pump.leakage"}
+    assert not kept & set(PINNED)
+
+
 def test_one_more_removal_moves_a_shift_as_the_seed_warns(experiment):
     """Seed 000: "any further attempt to eliminate system elements … changed gear-shift times"."""
     further = experiment.candidate(0.97)

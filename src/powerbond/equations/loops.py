@@ -16,6 +16,7 @@ import sympy
 
 from .derive import Node
 from .graphs import is_cyclic, strong_components, tear
+from .jacobian import partial
 from .laws import is_linear_in
 from .program import Assign, ImplicitBlock, Step
 
@@ -112,7 +113,7 @@ def _solve_loop(members: list[Node], ids: list[int], edges: list[tuple[int, int]
     elements = tuple(dict.fromkeys(node.element for node in members))
     names = tuple(str(u) for u in unknowns)
     linear = all(is_linear_in(r, unknowns) for r in substituted)
-    jacobian = [[sympy.diff(r, u) for u in unknowns] for r in substituted]
+    jacobian = [[partial(r, u) for u in unknowns] for r in substituted]   # sign()'s slope: 0, not a DiracDelta
     if _is_singular(jacobian):
         raise SingularLoop(elements)
     inner_steps = [Assign(node.target, node.expr) for node in inner]

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from powerbond.equations import derive_equations
-from powerbond.errors import ModelError
+from powerbond.errors import ModelError, SimulationError
 from powerbond.modelfile import loads_graph
 from powerbond.modelfile.writer import dumps_graph
 from powerbond.simulation.model import Model
@@ -45,7 +45,6 @@ _REGULATOR = ("the regulator as a spring-damper on its seat: each alone hardly m
               "the engine runs lean and every shift moves by seconds")
 _SLIP = ("the tyre's slip law: without it the tread spring winds up to the friction peak and never relaxes "
          "(a shift moves by 0.08 s)")
-_STRUCTURE = "structural: removing it leaves a junction or an inertia without a causal partner (no state equations)"
 #: The sedan's pinned elements and why (docs/reduction.md, "The complete vehicle").
 PINNED = {
     **{f"engine.fuel.inj{k}.valve": _INJECTORS for k in range(1, 5)},
@@ -58,17 +57,14 @@ PINNED = {
     "wheel_left.brakes": "profile 3 never brakes; a car that follows cycles must",
     "wheel_right.brakes": "profile 3 never brakes; a car that follows cycles must",
     "tyre_left.sliding": _SLIP, "tyre_right.sliding": _SLIP,
-    "engine.fuel.pump.leakage": _STRUCTURE, "engine.fuel.regulator.valve": _STRUCTURE,
-    "final_drive.shaft_left": _STRUCTURE, "final_drive.shaft_right": _STRUCTURE + " (kept with its twin)",
-    "wheel_left.inertia": _STRUCTURE, "wheel_right.inertia": _STRUCTURE,
     "body.body_mass": "without it and the pitch inertia the struts' springs, which the tyres' normal loads read, are "
                       "set by an algebraic loop with the tyre forces: the car runs 69 % off (NRMSE of its speed)",
     "body.pitch_inertia": "as body.body_mass",
     "engine.fuel.regulator.spring": _REGULATOR, "engine.fuel.regulator.damping": _REGULATOR,
     "engine.fuel.regulator.seat": _REGULATOR,
     "converter.turbine_inertia": "without it and the gearbox's output inertia the turbine's speed is the root of a "
-                                 "nonlinear loop through the converter and the gears: Newton fails on profile 3 (and "
-                                 "ran slower than the complete car where it converged)",
+                                 "nonlinear loop through the converter and the gears: Newton fails on profile 3, or "
+                                 "the car runs and loses every shift (the run check cannot tell a wrong car)",
     "gearbox.output_inertia": "as converter.turbine_inertia",
     "converter.clutch": "the lock-up clutch: engaged it passes the whole torque at zero slip, so its activity is small "
                         "(0.0002), but it sets the engine speed in 3rd and 4th (3.5 % NRMSE without it)",
@@ -82,7 +78,7 @@ class Candidate:
     keep: float
     retained: float
     removed: tuple[str, ...]
-    structural: tuple[str, ...]            # kept because removing them breaks the equations
+    structural: tuple[str, ...]            # kept because removing them breaks the equations or the run
     model: Model
     result: object
     agreements: list[Agreement] = field(default_factory=list)
@@ -142,12 +138,12 @@ def reduce_vehicle(vehicle: str = "sedan-complete", profile: str | Path = "profi
                                                             settings=settings)
     averaged = [a.variable for a in averagings if a.applied]
     shifts = shift_times(complete_result)
-    candidates, protected = [], ()
+    candidates, protected, kept = [], (), []
     for keep in keeps:
-        reduction, structural = _derivable(complete, activity, keep=keep, pinned=list(pinned))
+        reduction, structural, reduced, result = _runnable(complete, activity, keep=keep, pinned=list(pinned),
+                                                           kept=kept, averaged=averaged, t_end=pedals.duration,
+                                                           settings=settings)
         protected = reduction.protected
-        reduced = Model(average(reduction.graph, averaged) if averaged else reduction.graph, settings=complete.settings)
-        result = reduced.simulate(pedals.duration, **settings)
         candidate = Candidate(keep, reduction.retained, reduction.removed, tuple(structural), reduced, result,
                               [agreement(name, complete_result[name], result[name]) for name in OUTPUTS],
                               shift_times(result))
@@ -155,6 +151,74 @@ def reduce_vehicle(vehicle: str = "sedan-complete", profile: str | Path = "profi
         candidates.append(candidate)
     return VehicleReduction(vehicle, pedals.name, tuple(pinned), protected, complete, complete_result, activity,
                             shifts, candidates, tuple(averagings))
+
+
+def _runnable(model, activity, *, keep: float, pinned: list[str], kept: list[str], averaged, t_end: float,
+              settings: dict):
+    """MORA at ``keep`` as :func:`_derivable`, then run: where the reduced car's run fails (a singular
+    step, Newton failing in a loop a removal closed), the removal that first makes it fail is kept too
+    (a bisection on the removal order, each prefix run alone), until the car runs. What is found goes
+    into ``kept``, which the next threshold starts from: (reduction, the elements kept for the
+    equations or the run, the reduced model, its result)."""
+    found = []
+    while True:
+        reduction, structural = _derivable(model, activity, keep=keep, pinned=pinned + kept)
+        kept.extend(structural)
+        reduced = _reduced_model(model, reduction.graph, averaged)
+        try:
+            result = reduced.simulate(t_end, **settings)
+        except SimulationError as error:
+            culprit = _first_failing(model, reduction.removed, averaged, t_end=t_end, settings=settings)
+            if culprit is None:
+                raise SimulationError(f"the car reduced at {keep:g} fails ({error}), and no single removal is to "
+                                      "blame") from error
+            kept.append(culprit)
+            found.append(culprit)
+            continue
+        # a prefix can fail where the whole removal runs (a pipe's compliance gone before its inertance):
+        # each element found here is tried out again, the first that the car runs without goes
+        spare = next((name for name in found if _runs_without(model, activity, keep=keep, averaged=averaged,
+                                                               pinned=pinned + [k for k in kept if k != name],
+                                                               t_end=t_end, settings=settings)), None)
+        if spare is None:
+            return reduction, tuple(kept), reduced, result
+        kept.remove(spare)
+        found.remove(spare)
+
+
+def _runs_without(model, activity, *, keep: float, pinned: list[str], averaged, t_end: float, settings: dict) -> bool:
+    return _runs(model, lambda: _derivable(model, activity, keep=keep, pinned=pinned)[0].graph, averaged,
+                 t_end=t_end, settings=settings)
+
+
+def _runs(model, graph, averaged, *, t_end: float, settings: dict) -> bool:
+    """Whether the graph ``graph()`` builds derives and runs (averaged as ``averaged``)."""
+    try:
+        _reduced_model(model, graph(), averaged).simulate(t_end, **settings)
+        return True
+    except (ModelError, SimulationError):
+        return False
+
+
+def _reduced_model(model, graph, averaged) -> Model:
+    return Model(average(graph, averaged) if averaged else graph, settings=model.settings)
+
+
+def _first_failing(model, removed, averaged, *, t_end: float, settings: dict) -> str | None:
+    """The element of ``removed`` (in removal order) with which a prefix of the removal first fails
+    to run: bisection on the prefix length, a prefix that derives and runs counted as good."""
+    def runs(count: int) -> bool:
+        return _runs(model, lambda: remove_elements(model.graph, removed[:count]), averaged, t_end=t_end,
+                     settings=settings)
+
+    removed = list(removed)
+    good, bad = 0, len(removed)
+    if runs(bad):
+        return None
+    while bad - good > 1:
+        middle = (good + bad) // 2
+        good, bad = (middle, bad) if runs(middle) else (good, middle)
+    return removed[bad - 1]
 
 
 def _derivable(model, activity, *, keep: float, pinned: list[str]):
