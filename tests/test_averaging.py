@@ -3,6 +3,7 @@ chopper-charged capacitor (examples/pwm_charger.yaml): v = V_s (1 − exp(−D t
 the same curve at every period's start for the switched circuit, and the ripple's exact share."""
 
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +44,7 @@ def test_the_averaged_circuit_is_the_mean_curve_and_has_no_events(charger):
     averaged = Model(average(charger.graph, ["open"]), settings=charger.settings)
     assert "open" not in averaged.graph.discrete and not averaged.graph.events
     result = averaged.simulate(dt=1e-4)
-    assert result.events == [] or len(result.events) == 0
+    assert len(result.events) == 0
     assert np.max(np.abs(result["capacitor.e"] - charge(result.t))) < 1e-10
 
 
@@ -70,8 +71,7 @@ def test_the_mean_power_is_the_law_at_the_same_conjugate_variable(charger):
 
 
 def test_averaging_refuses_an_event_that_also_assigns_something_else(charger):
-    graph = average(charger.graph, [])
-    graph.discrete.update(charger.graph.discrete)
+    graph = replace(charger.graph, events=dict(charger.graph.events))
     graph.events["switch_off"] = event("switch_off", "sin(2*pi*(t/T - D))", {"open": 0, "capacitor.q": 0})
     with pytest.raises(ModelError, match=r"event 'switch_off'.*also assigns capacitor.q"):
         average(graph, ["open"])

@@ -83,13 +83,12 @@ def mean_power(graph: BondGraph, element: str, means: dict[str, Expr]) -> Expr:
     """P_mean of ``element`` (module docstring): its power with each variable of ``means`` replaced by its mean."""
     entry = graph.elements[element]
     reading = [law for law, expr in entry.laws.items() if set(means) & expr.names()]
-    conjugate = _CONJUGATE.get((entry.kind, reading[0])) if len(reading) == 1 else None
-    if conjugate is None:
+    given = _CONJUGATE.get((entry.kind, reading[0])) if len(reading) == 1 else None
+    if given is None:
         laws = ", ".join(reading)
         raise ModelError(Problem(f"its law {laws} reads a switched variable, and only an R's effort: or flow: law "
                                  "or a modulated source's gives its mean power at the same conjugate variable",
                                  f"element '{element}'", entry.line), source=graph.name)
-    given = conjugate
     law = substitute_names(entry.laws[reading[0]], {**means, given: f"{element}.{given}"})
     return Binary("*", Name(f"{element}.{given}"), law)
 
