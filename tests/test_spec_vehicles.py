@@ -209,6 +209,25 @@ def test_the_benchmark_rows_leave_out_e85_and_cold_co_tests():
     assert not highway_rows()["Test Fuel Type Description"].str.contains("E85").any()
 
 
+def test_a_repeat_of_one_configuration_far_below_its_best_is_left_out_as_another_drive_mode():
+    """The list's Elantra N with its 8-speed dual clutch (vehicle CN7U1H0TD062F, configuration 0) ran
+    the FTP twice, every column of the row alike: 27.7 and 20.7 mpg, 25 % apart, where repeats in one
+    mode differ by 1.8 % at the median; the 20.7 is its other drive mode and is left out. The BRZ's
+    configuration 0 ran each test twice: its FTPs 29.5 and 25.2 (15 % apart: the 25.2 left out), its
+    highway tests 45.6 and 43.3 (5 % apart: both kept)."""
+    city = city_rows()
+    elantra = city[city["Test Vehicle ID"] == "CN7U1H0TD062F"]
+    assert elantra["RND_ADJ_FE"].tolist() == [27.7]
+    skipped = left_out("FTP")
+    other_mode = skipped[skipped["Test Vehicle ID"] == "CN7U1H0TD062F"]
+    assert other_mode["RND_ADJ_FE"].tolist() == [20.7] and other_mode["why"].str.contains("drive mode").all()
+    def brz(rows):
+        return sorted(rows[(rows["Test Vehicle ID"] == "NBF-MZ42") & (rows["Test Veh Configuration #"] == 0)]["RND_ADJ_FE"])
+
+    assert brz(city) == [29.5] and brz(skipped) == [25.2]
+    assert brz(highway_rows()) == [43.3, 45.6]
+
+
 @pytest.mark.slow
 def test_a_converter_matched_to_a_2175_nm_engine_lets_the_driver_hold_the_car_at_a_stop(folder):
     """The list's Bugatti Chiron (1119 kW from 8.0 L, 2155 kg, 7 gears, R_FD 3.64). Stalling at

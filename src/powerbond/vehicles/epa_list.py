@@ -11,7 +11,14 @@ four-wheel drive, tested on two) → rear, ``A`` and ``4`` → all; 1 hp = 0.745
 0.45359237 kg. Hybrids are left out (:func:`is_hybrid`), and so are the tests that are not the
 procedure a spec sheet's vehicle runs (:func:`off_procedure`): a flex-fuel vehicle's tests on E85
 (the extract's fuel filter matched the "Gasoline" in "E85 (85% Ethanol 15% EPA Unleaded Gasoline)"),
-and the Cold CO tests (an FTP at 20 °F, −6.7 °C, in the list's FTP category).
+the Cold CO tests (an FTP at 20 °F, −6.7 °C, in the list's FTP category), and a repeat run in
+another drive mode: the list tests some cars with driver-selectable modes twice (the EPA's rule for a
+car that does not start in its predominant mode: its best and its worst mode, the label their mean),
+and it has no mode column. Of the tests of one configuration (every column of :data:`CONFIGURATION`
+alike), one more than :data:`MODE_SHARE` below the best is such a run: repeats in one mode differ by
+1.8 % at the median and 10.7 % at the 90th percentile, the selectable transmissions' pairs by 14 to
+33 % (Hyundai's N cars, the Kia Stinger, Genesis G70 and G80, Subaru WRX and BRZ); the spec's car
+drives the best one's mode.
 """
 
 from __future__ import annotations
@@ -66,12 +73,29 @@ def city_rows(cars=None):
     return test_rows("FTP", cars)
 
 
+#: The columns that describe a test's vehicle and test (not its run): two tests alike in all of them
+#: are repeats of one configuration.
+CONFIGURATION = ["Model Year", "Represented Test Veh Make", "Represented Test Veh Model", "Test Vehicle ID",
+                 "Test Veh Configuration #", "Test Veh Displacement (L)", "Rated Horsepower",
+                 "Tested Transmission Type Code", "# of Gears", "Drive System Code", "Equivalent Test Weight (lbs.)",
+                 "Axle Ratio", "N/V Ratio", "Test Category", "Test Fuel Type Description", "Target Coef A (lbf)",
+                 "Target Coef B (lbf/mph)", "Target Coef C (lbf/mph**2)"]
+#: A repeat more than this share below the best test of its configuration ran in another drive mode.
+MODE_SHARE = 0.12
+
+
 def off_procedure(cars):
     """Why each test is not the procedure a spec's vehicle runs, a string Series ("" where it is):
-    another fuel than a certification gasoline, or the Cold CO test at 20 °F."""
+    another fuel than a certification gasoline, the Cold CO test at 20 °F, or a repeat more than
+    :data:`MODE_SHARE` below the best test of its configuration (another drive mode)."""
     fuel = cars["Test Fuel Type Description"]
     why = ("fuel " + fuel).where(~fuel.isin(CERTIFICATION_FUELS), "")
-    return why.mask((why == "") & (cars["Test Procedure Description"] == "Cold CO"), "Cold CO test (20 °F)")
+    why = why.mask((why == "") & (cars["Test Procedure Description"] == "Cold CO"), "Cold CO test (20 °F)")
+    standard = cars[why == ""]
+    best = standard.groupby(CONFIGURATION, dropna=False)["RND_ADJ_FE"].transform("max")
+    other_mode = standard["RND_ADJ_FE"] < (1 - MODE_SHARE) * best
+    return why.mask(other_mode.reindex(cars.index, fill_value=False),
+                    f"a repeat more than {MODE_SHARE:.0%} below its configuration's best (another drive mode)")
 
 
 def left_out(category: str, cars=None):
