@@ -10,7 +10,7 @@ the indicated efficiency rose with speed, spec_engine.speed_factor),
 outside what engines and shift maps show, so it is not calibrated. The other half validates the
 default (benchmarks/epa_test_cars.py reports the two halves apart).
 
-    python benchmarks/epa_calibrate.py --landing 1100 --peak 0.40 0.42 --sample 100   # 0.4062
+    python benchmarks/epa_calibrate.py --landing 1100 --peak 0.40 0.42 --sample 100   # 0.4086
 """
 
 from __future__ import annotations

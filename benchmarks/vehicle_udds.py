@@ -27,6 +27,7 @@ process, each on a fresh ``SimDrive``. Writes ``docs/benchmarks-vehicle.md`` unl
 from __future__ import annotations
 
 import argparse
+import compileall
 import datetime as _dt
 import json
 import os
@@ -170,7 +171,10 @@ def child_wall(code: str, env: dict, repeats: int = 1) -> float:
 
 
 def compile_times(cache_root: Path) -> dict:
-    """Cold (empty cache) and cached load + compile of the sedan, each minus a bare import, best of 3."""
+    """Cold (empty cache) and cached load + compile of the sedan, each minus a bare import, best of 3.
+    powerbond's sources are byte-compiled first, as pip leaves an installed package (a process that
+    finds no bytecode compiles each module it imports: 0.1 s more, measured with PYTHONDONTWRITEBYTECODE)."""
+    compileall.compile_dir(str(REPO / "src" / "powerbond"), quiet=1)
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO / "src"), os.environ.get("PYTHONPATH", "")])}
     bare = child_wall("import powerbond", env, 3)
     code = ("import powerbond; from powerbond.vehicles.run import vehicle_path; "

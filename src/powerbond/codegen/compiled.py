@@ -383,15 +383,13 @@ def _watched(run, out_x: np.ndarray, progress: Callable[[float], None]):
 
 
 class _CLibrary:
-    """The C backend: thin cffi ABI-mode calls on numpy buffers."""
+    """The C backend: thin cffi ABI-mode calls on numpy buffers (the signatures parsed once per cache:
+    codegen/ffi.py)."""
 
     def __init__(self, path: Path):
-        import cffi
+        from powerbond.codegen.ffi import interface
 
-        from powerbond.codegen.cdef import CDEF
-
-        self._ffi = ffi = cffi.FFI()
-        ffi.cdef(CDEF)
+        self._ffi = ffi = interface(path.parent)
         self._lib = ffi.dlopen(str(path))
         self._path = path
 
