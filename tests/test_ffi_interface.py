@@ -31,3 +31,9 @@ def test_a_directory_that_cannot_be_written_gets_the_interface_parsed_in_line(tm
     ffi = interfaces.interface(blocked)
     assert ffi.sizeof("double") == 8
     assert sorted(path.name for path in tmp_path.iterdir()) == ["a_file"]
+
+
+def test_writing_the_interface_prints_nothing(tmp_path, capfd):
+    interfaces.interface(tmp_path)
+    captured = capfd.readouterr()
+    assert captured.out == "" and captured.err == ""

@@ -59,7 +59,7 @@ def _emit(name: str, path: Path) -> None:
 
     builder = cffi.FFI()
     builder.cdef(CDEF)
-    builder.set_source(name, None)
+    builder.set_source(name, None, compiler_verbose=0)   # no "generating …" on stdout
     temporary = path.with_name(f"{path.name}.{os.getpid()}.tmp")
     try:
         builder.emit_python_code(str(temporary))

@@ -117,8 +117,13 @@ class Expr:
             stack.extend(reversed(node.children()))
 
     def names(self) -> frozenset[str]:
-        """Every variable name used (not function names, not the constant ``pi``)."""
-        return frozenset(n.id for n in self.walk() if isinstance(n, Name) and n.id != PI)
+        """Every variable name used (not function names, not the constant ``pi``); found once per node
+        (the nodes are immutable), then kept on it."""
+        found = getattr(self, "_names", None)
+        if found is None:
+            found = frozenset(n.id for n in self.walk() if isinstance(n, Name) and n.id != PI)
+            object.__setattr__(self, "_names", found)
+        return found
 
     def calls(self) -> frozenset[str]:
         """Every function name called."""
