@@ -7,7 +7,7 @@ is the caller's buffer of ``n_work`` doubles holding the implicit blocks' warm s
   implicit block ``k`` did not converge;
 * ``int pb_outputs(t, x, p, y, work)``: the output signals;
 * ``int pb_jacobian(t, x, p, J, work)``: ``J[i*n + j] = d f_i / d x_j`` (exact entries of the
-  program, summed if repeated, else central finite differences of ``pb_rhs``);
+  program, summed if repeated, the quadratures' rows zero; else central finite differences of ``pb_rhs``);
 * ``int pb_breakpoints(p, out)``: writes the breakpoint times, returns their count;
 * ``int pb_events(t, x, p, g, work)``: ``g[k]`` event k's condition, ``g[NEA + k]`` its guard;
 * ``int pb_event_apply(k, t, x, p, work)``: event k's assignments (to ``x`` and discrete ``p``);

@@ -9,7 +9,8 @@ A :class:`Program` computes, from time ``t``, the state vector ``x`` and the par
 
 Every expression uses only: the time symbol, state symbols, parameter symbols and the targets of
 earlier steps. ``jacobian`` (when given) holds exact entries d(dx_i/dt)/dx_j computed after
-``jacobian_steps``; when it is ``None`` the code generator differentiates numerically.
+``jacobian_steps``, for the rows of the states before the quadratures (no method reads a
+quadrature's row); when it is ``None`` the code generator differentiates numerically.
 ``breakpoints`` are expressions of the parameters only: times at which the right-hand side is
 discontinuous (``t <= l/v`` gives ``l/v``); solvers stop and restart exactly there.
 ``events`` are zero crossings located by the solvers, each followed by assignments to states or

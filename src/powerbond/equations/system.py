@@ -115,7 +115,8 @@ def _package(graph, causality, form, steps, loops, *, activity: str | None) -> E
             states.append(symbol)
             derivatives.append(rate)
     outputs = _outputs(graph, form)
-    jacobian = forward_jacobian(steps, derivatives, states)
+    # the quadratures' rows are left zero: no method reads them (their states are no unknowns of W)
+    jacobian = forward_jacobian(steps, derivatives[:len(derivatives) - len(quadratures)], states)
     every = [step.expr for step in steps if isinstance(step, Assign)]
     every += [r for step in steps if not isinstance(step, Assign) for r in step.residuals]
     breakpoints = find_breakpoints(every, form.time, set(form.parameters.values()))
