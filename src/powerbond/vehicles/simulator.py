@@ -14,6 +14,18 @@ fuel rate, …):
 * out also ``acceleration`` [m/s²] (the body's mass's effort over its mass, dp/dt / m_eq) and the
   driven wheels' speeds ``wheel_left_speed``, ``wheel_right_speed`` [rad/s].
 
+A car on the handling chassis (a vehicle with a ``tyre_fl`` slot: ``hatch-turbo-handling``) takes
+the steering wheel too, :data:`STEERING`:
+
+* ``steering_wheel_angle`` [rad, positive to the left]: the chassis's steering-wheel angle δ_sw
+  follows it as a position servo, dδ_sw/dt = (θ_in − δ_sw)/τ_sw with τ_sw = 10 ms (the simulator's
+  steering actuator; assumed, 16 Hz bandwidth), so the column's spring sees the wheel's rate, not a
+  step; its own circle scenario (``circle_throttle``) is dropped with its driver;
+* ``grade`` acts as a force on the forward velocity, −m g sin(atan(grade)) (the chassis has no body
+  slot; its normal loads stay the flat road's);
+* out ``acceleration`` is the forward mass's dp/dt / m_eq, and the wheel speeds are the front
+  (driven) wheels'.
+
 ``powerbond export fmu sedan --out sedan.fmu`` packs it (docs/realtime.md). A reduced vehicle (one
 flat model file, no slots) has no driver slot to fill: a ModelError.
 """
@@ -34,6 +46,16 @@ TRACE = ("v_ref", "a_ref")
 #: Signals added to the vehicle's own.
 OUTPUTS = {"acceleration": "body.mass.e/body.m_eq", "wheel_left_speed": "wheel_left.hub.f",
            "wheel_right_speed": "wheel_right.hub.f"}
+#: The handling chassis's steering input and its value before the host sets it [rad].
+STEERING = {"steering_wheel_angle": 0.0}
+#: The steering servo's time constant τ_sw [s] (assumed: the simulator's steering actuator).
+STEERING_LAG = 0.01
+#: On the handling chassis: its signals of the steering wheel, the circle's own throttle
+#: controller (dropped), and the signals added to the vehicle's own.
+HANDLING_STEERING = ("delta_sw", "sw_rate")
+HANDLING_SCENARIO = ("circle_throttle",)
+HANDLING_OUTPUTS = {"acceleration": "mass_u.e/m_eq", "wheel_left_speed": "wheel_fl.hub.f",
+                    "wheel_right_speed": "wheel_fr.hub.f"}
 
 
 def simulator_text(path: Path) -> str:
@@ -42,25 +64,47 @@ def simulator_text(path: Path) -> str:
 
     tree = yaml.safe_load(vehicle_text(path))
     submodels = tree.get("submodels") or {}
-    missing = [slot for slot in ("driver", "body", "wheel_left", "wheel_right") if slot not in submodels]
-    if "tyre_fl" in submodels:
-        raise ModelError(Problem("a car on the handling chassis has no steering-wheel input yet, so it is not a "
-                                 "driving simulator's vehicle (its own driver: powerbond vehicle simulate; a host "
-                                 "steps it with Model.stepper)", "MODEL"), source=printable(path))
+    handling = "tyre_fl" in submodels
+    slots = ("driver", "wheel_fl", "wheel_fr") if handling else ("driver", "body", "wheel_left", "wheel_right")
+    missing = [slot for slot in slots if slot not in submodels]
     if missing:
         raise ModelError(Problem(f"a driving simulator needs the vehicle's slots {', '.join(missing)} (a reduced "
                                  "vehicle is one flat model: export the vehicle it came from)", "MODEL"),
                          source=printable(path))
+    inputs = {**INPUTS, **STEERING} if handling else INPUTS
     kept = {name: table for name, table in (tree.get("inputs") or {}).items() if name not in TRACE}
-    tree["inputs"] = {**kept, **{name: {"t": [0, 1], "values": [value, value]} for name, value in INPUTS.items()}}
+    tree["inputs"] = {**kept, **{name: {"t": [0, 1], "values": [value, value]} for name, value in inputs.items()}}
     tree["submodels"]["driver"] = {"file": str(part_file("driver_simulator")),
                                    "signals": {name: name for name in INPUTS if name != "grade"}}
-    body = tree["submodels"]["body"]
-    body["signals"] = {**(body.get("signals") or {}), "grade": "grade"}
-    tree["signals"] = {**(tree.get("signals") or {}), **OUTPUTS}
+    if handling:
+        _steered(tree, path)
+    else:
+        body = tree["submodels"]["body"]
+        body["signals"] = {**(body.get("signals") or {}), "grade": "grade"}
+        tree["signals"] = {**(tree.get("signals") or {}), **OUTPUTS}
     tree["description"] = (str(tree.get("description") or "").strip() + " As a driving simulator drives it: "
                            "pedals, lever and road grade in (vehicles/simulator.py).").strip()
     return yaml.safe_dump(tree, sort_keys=False)
+
+
+def _steered(tree: dict, path: Path) -> None:
+    """The handling chassis's steering wheel on :data:`STEERING` through the servo, the grade's force
+    on the forward velocity, :data:`HANDLING_OUTPUTS` (this module's docstring)."""
+    signals = tree.get("signals") or {}
+    absent = [name for name in HANDLING_STEERING if name not in signals]
+    if absent or "forward" not in (tree.get("elements") or {}):
+        raise ModelError(Problem("a car on the handling chassis needs its steering-wheel signals "
+                                 f"{', '.join(HANDLING_STEERING)} and its element 'forward' (the chassis of "
+                                 "vehicles/hatch_turbo_handling.yaml)", "MODEL"), source=printable(path))
+    signals = {name: value for name, value in signals.items() if name not in HANDLING_SCENARIO}
+    signals["delta_sw"] = {"der": "sw_rate"}
+    signals["sw_rate"] = "(steering_wheel_angle - delta_sw)/tau_sw"
+    tree["signals"] = {**signals, **HANDLING_OUTPUTS}
+    tree["parameters"] = {**(tree.get("parameters") or {}),
+                          "tau_sw": {"value": STEERING_LAG, "unit": "s",
+                                     "description": "the simulator's steering servo (assumed)"}}
+    tree["elements"]["grade_force"] = {"type": "Se", "effort": "-m*9.80665*grade/sqrt(1 + grade**2)"}
+    tree["bonds"] = [*(tree.get("bonds") or []), ["grade_force", "forward"]]
 
 
 def simulator_vehicle(path: Path):
