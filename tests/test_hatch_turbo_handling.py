@@ -81,8 +81,8 @@ def test_steady_state_circle(model):
 
 
 def test_built_in_from_the_command_line(tmp_path):
-    """`--vehicle hatch-turbo-handling` runs its own launch driver and reports 0-100 km/h; it is no
-    driving simulator's vehicle yet (no steering-wheel input): exit 2 with the reason."""
+    """`--vehicle hatch-turbo-handling` runs its own launch driver and reports 0-100 km/h (its export
+    as a driving simulator's vehicle: tests/test_simulator_vehicle.py)."""
     from click.testing import CliRunner
 
     from powerbond.cli import main
@@ -90,9 +90,6 @@ def test_built_in_from_the_command_line(tmp_path):
     run = CliRunner().invoke(main, ["vehicle", "simulate", "--vehicle", "hatch-turbo-handling"])
     assert run.exit_code == 0, run.output
     assert "hatch-turbo-handling over its own driver" in run.output and "100 km/h at t =" in run.output
-    refused = CliRunner().invoke(main, ["export", "fmu", "hatch-turbo-handling", "--out", str(tmp_path / "car.fmu")])
-    assert refused.exit_code == 2 and "no steering-wheel input" in refused.output
-    assert not (tmp_path / "car.fmu").exists()
 
 
 def test_the_ledger_reads_nonlinear_springs_from_the_rows_and_says_so():
