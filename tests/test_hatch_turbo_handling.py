@@ -80,7 +80,7 @@ def test_steady_state_circle(model):
     assert abs(phi.mean()) == pytest.approx(gradient * abs(a_y.mean()), rel=0.03)
 
 
-def test_built_in_from_the_command_line(tmp_path):
+def test_built_in_from_the_command_line():
     """`--vehicle hatch-turbo-handling` runs its own launch driver and reports 0-100 km/h (its export
     as a driving simulator's vehicle: tests/test_simulator_vehicle.py)."""
     from click.testing import CliRunner
