@@ -90,7 +90,10 @@ def test_the_steady_load_transfer_per_axle_is_the_elastic_plus_the_geometric_par
 
 
 def roll_mode(linear):
-    return max(modes(linear), key=lambda mode: dict(mode.participation).get("roll_inertia.p", 0.0))
+    """The oscillating mode the roll inertia takes most part in (with the tyres off, D = 0, the free
+    directions make a multiple eigenvalue at 0 whose eigenvectors LAPACK may mix with the roll's)."""
+    oscillating = [mode for mode in modes(linear) if mode.damping_ratio < 1]
+    return max(oscillating, key=lambda mode: dict(mode.participation).get("roll_inertia.p", 0.0))
 
 
 def test_the_roll_mode_about_a_held_roll_axis_is_the_textbooks(model):
