@@ -8,6 +8,7 @@ else ``~/.cache/powerbond``)::
                                     rebuild over an existing file gets a fresh ``-<random>`` suffix,
                                     so a process never reopens a replaced library by its old name)
     <key>.python.json / <key>-<hash>.py   the same for the Python fallback
+    _powerbond_ffi_<digest>.py      the libraries' C signatures, parsed once by cffi (codegen/ffi.py)
 
 Each artefact carries the digest of its metadata (``pb_description()`` appended to the C source,
 ``DESCRIPTION`` to the Python module), checked on loading along with its dimensions.
