@@ -173,7 +173,8 @@ def child_wall(code: str, env: dict, repeats: int = 1) -> float:
 def compile_times(cache_root: Path) -> dict:
     """Cold (empty cache) and cached load + compile of the sedan, each minus a bare import, best of 3.
     powerbond's sources are byte-compiled first, as pip leaves an installed package (a process that
-    finds no bytecode compiles each module it imports: 0.1 s more, measured with PYTHONDONTWRITEBYTECODE)."""
+    finds no bytecode compiles each module it imports: 0.32 s against 0.25 s for the sedan here, best of 5
+    with PYTHONDONTWRITEBYTECODE and the __pycache__ folders removed)."""
     compileall.compile_dir(str(REPO / "src" / "powerbond"), quiet=1)
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(REPO / "src"), os.environ.get("PYTHONPATH", "")])}
     bare = child_wall("import powerbond", env, 3)
