@@ -10,12 +10,11 @@ table shows which. Writes docs/benchmarks-epa-makes.md.
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import numpy as np
 
-from epa_spread import judged
+from epa_spread import from_the_runs, judged, run_files
 
 ROOT = Path(__file__).resolve().parent.parent
 MAKE = "Represented Test Veh Make"
@@ -31,11 +30,7 @@ def by_type_and_make(path: str, rows):
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("city_csv")
-    parser.add_argument("highway_csv")
-    parser.add_argument("--no-docs", action="store_true", help="print, do not write the docs")
-    options = parser.parse_args()
+    options = run_files(__doc__.splitlines()[0])
 
     from powerbond.vehicles.epa_list import city_rows, highway_rows
 
@@ -61,10 +56,7 @@ def main() -> None:
     (ROOT / "docs" / "benchmarks-epa-makes.md").write_text("\n".join([
         "# Benchmark: the EPA Test Car List's errors per transmission type and make",
         "",
-        "Written by `python benchmarks/epa_makes.py ftp.csv hwfe.csv` from the per-car outcomes of "
-        "`python benchmarks/epa_test_cars.py --test ftp --csv ftp.csv` and `python benchmarks/epa_test_cars.py "
-        "--csv hwfe.csv` ([benchmarks-epa-ftp.md](benchmarks-epa-ftp.md), [benchmarks-epa.md](benchmarks-epa.md)): "
-        "per transmission type, each make with at least "
+        from_the_runs("epa_makes.py") + ": per transmission type, each make with at least "
         f"{LEAST_ROWS} judged city rows, its rows and its median error (predicted / measured − 1; + is a model "
         "that burns too little). Every engine gets one calibrated peak efficiency (docs/vehicles.md), so a make whose "
         "engines are better or worse at part load than that default sits off together.",

@@ -28,6 +28,24 @@ def judged(path: str, rows, columns: list[str]):
     return outcome.join(rows.reset_index(drop=True)[columns], on="index")
 
 
+def run_files(description: str, *, docs: bool = True):
+    """The command line of a table read from the two runs' `--csv` files: ``city_csv highway_csv``
+    (and ``--no-docs`` where the script writes a page)."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("city_csv")
+    parser.add_argument("highway_csv")
+    if docs:
+        parser.add_argument("--no-docs", action="store_true", help="print, do not write the docs")
+    return parser.parse_args()
+
+
+def from_the_runs(script: str) -> str:
+    """The docs' sentence that names the two runs whose `--csv` files ``script`` reads."""
+    return (f"Written by `python benchmarks/{script} ftp.csv hwfe.csv` from the per-car outcomes of "
+            "`python benchmarks/epa_test_cars.py --test ftp --csv ftp.csv` and `python benchmarks/epa_test_cars.py "
+            "--csv hwfe.csv` ([benchmarks-epa-ftp.md](benchmarks-epa-ftp.md), [benchmarks-epa.md](benchmarks-epa.md))")
+
+
 def spread(city_csv: str, highway_csv: str):
     """One row per test vehicle with both tests: its median city and highway errors and their difference."""
     from powerbond.vehicles.epa_list import city_rows, highway_rows
@@ -45,10 +63,7 @@ def spread(city_csv: str, highway_csv: str):
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("city_csv")
-    parser.add_argument("highway_csv")
-    options = parser.parse_args()
+    options = run_files(__doc__.splitlines()[0], docs=False)
     import pandas as pd
 
     both = spread(options.city_csv, options.highway_csv)

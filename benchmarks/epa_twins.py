@@ -12,12 +12,11 @@ benchmarks/epa_test_cars.py). Writes docs/benchmarks-epa-twins.md.
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import numpy as np
 
-from epa_spread import judged
+from epa_spread import from_the_runs, judged, run_files
 
 ROOT = Path(__file__).resolve().parent.parent
 ENGINE = ["Represented Test Veh Make", "Represented Test Veh Model", "Rated Horsepower", "Test Veh Displacement (L)"]
@@ -44,11 +43,7 @@ def twins(table, first: str, second: str):
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("city_csv")
-    parser.add_argument("highway_csv")
-    parser.add_argument("--no-docs", action="store_true", help="print, do not write the docs")
-    options = parser.parse_args()
+    options = run_files(__doc__.splitlines()[0])
 
     from powerbond.vehicles.epa_list import city_rows, highway_rows
 
@@ -70,9 +65,7 @@ def main() -> None:
     (ROOT / "docs" / "benchmarks-epa-twins.md").write_text("\n".join([
         "# Benchmark: twins of the EPA Test Car List (one engine, two transmissions)",
         "",
-        "Written by `python benchmarks/epa_twins.py ftp.csv hwfe.csv` from the per-car outcomes of "
-        "`python benchmarks/epa_test_cars.py --test ftp --csv ftp.csv` and `python benchmarks/epa_test_cars.py "
-        "--csv hwfe.csv` ([benchmarks-epa-ftp.md](benchmarks-epa-ftp.md), [benchmarks-epa.md](benchmarks-epa.md)).",
+        from_the_runs("epa_twins.py") + ".",
         "Twins are the rows of one make and model with the same rated power and displacement, tested with two "
         "transmission types. Their engine is the same, so the ratio of their fuel economies, "
         "log(mpg of the first / mpg of the second) at the median over the engines, tests the driveline "

@@ -70,15 +70,21 @@ def test_the_brake_holds_the_car_on_a_hill(sedan):
     assert abs(rows[-1]["vehicle_speed"]) < 2e-3
 
 
-def test_export_fmu_by_name_runs_in_fmpy_as_the_stepper(tmp_path, sedan):
-    fmpy = pytest.importorskip("fmpy")
+def exported(tmp_path, vehicle: str):
+    """``powerbond export fmu VEHICLE`` at this module's step; it exits 0 and fmpy finds no problem in it."""
     from fmpy.validation import validate_fmu
 
-    out = tmp_path / "sedan.fmu"
-    outcome = CliRunner().invoke(main, ["export", "fmu", "sedan", "--out", str(out), "--dt", str(DT),
+    out = tmp_path / f"{vehicle}.fmu"
+    outcome = CliRunner().invoke(main, ["export", "fmu", vehicle, "--out", str(out), "--dt", str(DT),
                                         "--method", "rk4", "--substeps", str(SUBSTEPS)])
     assert outcome.exit_code == 0, outcome.output
     assert validate_fmu(str(out)) == []
+    return out
+
+
+def test_export_fmu_by_name_runs_in_fmpy_as_the_stepper(tmp_path, sedan):
+    fmpy = pytest.importorskip("fmpy")
+    out = exported(tmp_path, "sedan")
     host, n = DT * SUBSTEPS, 800
     rows = []
     for k in range(n + 1):   # a row at every communication point: fmpy's interpolation returns them exactly
@@ -174,13 +180,7 @@ def test_a_grade_pulls_the_handling_chassis_back_by_m_g_sin_over_its_mass(handli
 
 def test_export_fmu_of_the_handling_hatch_steers_in_fmpy_as_the_stepper(tmp_path, handling):
     fmpy = pytest.importorskip("fmpy")
-    from fmpy.validation import validate_fmu
-
-    out = tmp_path / "handling.fmu"
-    outcome = CliRunner().invoke(main, ["export", "fmu", "hatch-turbo-handling", "--out", str(out), "--dt", str(DT),
-                                        "--method", "rk4", "--substeps", str(SUBSTEPS)])
-    assert outcome.exit_code == 0, outcome.output
-    assert validate_fmu(str(out)) == []
+    out = exported(tmp_path, "hatch-turbo-handling")
     host, n = DT * SUBSTEPS, 400
     rows = [(k * host, 0.0 if k < 100 else 0.3) for k in range(n + 1)]
     rows.insert(100, (100 * host, 0.0))   # the step at k = 100: the old value, then the new
