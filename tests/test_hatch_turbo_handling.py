@@ -107,3 +107,30 @@ def test_the_ledger_reads_nonlinear_springs_from_the_rows_and_says_so():
     assert abs(summary.energy_closure) > 1e-3
     _, _, fine = simulate_vehicle("hatch-turbo-handling", params={"steer_mode": 1}, output_dt=DT)
     assert abs(fine.energy_closure) < 1e-5
+
+
+def test_roll_steer_from_the_toe_tables_adds_the_bicycle_models_understeer(model):
+    """The handling car's toe tables on the hatch (front toe-out in bump 0.1 deg per 10 mm, rear toe-in
+    0.05 deg per 10 mm): in roll both wheels of an axle steer eps phi, eps = s t / 2, and the circle's
+    understeer (delta - L r / u) / a_y grows by -(eps_f - eps_r) phi / a_y, phi / a_y the run's own roll
+    gradient (the bicycle model with steered axles): 0.796 -> 1.706 deg/g, the formula 0.910 deg/g (1e-2)."""
+    from powerbond.graph import Table
+
+    tables = {"toe_f": Table.of("toe_f", (-0.08, 0.08), (0.8, -0.8)),
+              "toe_r": Table.of("toe_r", (-0.08, 0.08), (-0.4, 0.4))}
+    p = model.parameter_values({"steer_mode": 1})
+
+    def understeer(tables=None):
+        result = model.simulate(12.0, method="rk4", dt=DT, output_dt=0.05, params={"steer_mode": 1}, tables=tables)
+        late = np.asarray(result["t"]) >= 10.0
+        u, r = np.asarray(result["speed"])[late].mean(), np.asarray(result["yaw_rate"])[late].mean()
+        delta, phi = np.asarray(result["delta"])[late].mean(), np.asarray(result["roll_angle"])[late].mean()
+        return (delta - p["L"] * r / u) / (u * r), phi / (u * r)
+
+    plain, _ = understeer()
+    toed, gradient = understeer(tables)
+    deg_per_m = np.pi / 180 / 1e-3
+    eps_f, eps_r = -0.01 * deg_per_m * p["t_f"] / 2, 0.005 * deg_per_m * p["t_r"] / 2
+    roll_steer = -(eps_f - eps_r) * gradient
+    assert roll_steer > 0.2 * plain > 0
+    assert toed - plain == pytest.approx(roll_steer, rel=1e-2)

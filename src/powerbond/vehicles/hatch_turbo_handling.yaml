@@ -28,6 +28,10 @@
 # Steering: steer_mode 0 (the default) is the straight launch, the steering wheel held at 0;
 # steer_mode 1 a steady-state circle: the steering wheel to sw_circle (half-cosine over t_ramp from
 # t_steer) and the throttle a P controller holding u_circle (in first gear: below the upshift).
+# Toe over travel (bump steer) as the handling car has it: the tables toe_f, toe_r (toe-in [deg] over
+# travel [m]) steer each wheel, delta_fl = delta - toe_f(z), delta_fr = delta + toe_f(z), delta_rl =
+# -toe_r(z), delta_rr = toe_r(z), each contact patch's velocity and force in its own wheel's axes
+# (the rear wheels' too: MTFs from u, v, r); shipped at zero (no bump steer).
 # Chassis values not from the hatch are the handling car's (assumed; m_u, J_z, I_xs scaled to 1400 kg).
 name: hatch_turbo_handling
 parameters:
@@ -119,6 +123,8 @@ parameters:
 tables:
   camber_f: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [3.6, 1.9, 1.0, -1.0, -2.05, -4.4]}
   camber_r: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [2.5, 1.35, 0.7, -0.7, -1.45, -3.1]}
+  toe_f: {x: [-0.08, 0.08], values: [0, 0]}   # toe-in [deg] over travel [m]: none (the handling car's)
+  toe_r: {x: [-0.08, 0.08], values: [0, 0]}
 signals:
   # what the vehicle command reports (sedan_manual.yaml's names)
   vehicle_speed: forward.f
@@ -139,6 +145,10 @@ signals:
   delta_sw: steer_mode*sw_circle*sw_shape
   sw_rate: "steer_mode*sw_circle*pi/(2*t_ramp)*sin(pi*(t - t_steer)/t_ramp) if t_steer <= t <= t_steer + t_ramp else 0"
   delta: (delta_sw - column_spring.q)/i_s
+  delta_fl: delta - toe_f(travel_fl)*pi/180            # each wheel's, with its toe [rad]
+  delta_fr: delta + toe_f(travel_fr)*pi/180
+  delta_rl: -toe_r(travel_rl)*pi/180
+  delta_rr: toe_r(travel_rr)*pi/180
   circle_throttle: "(1 if t >= driver.t_launch else 0)*clamp(k_circle*(u_circle - speed), 0, 1)"
   yaw_rate: yaw.f
   speed: forward.f
@@ -179,10 +189,10 @@ signals:
   slip_rr: deflection_rr.q/sigma - c_gamma*lean_rr
   mu_rl: D*(1 + p_dz*(load_rl - F_z0_r)/F_z0_r)
   mu_rr: D*(1 + p_dz*(load_rr - F_z0_r)/F_z0_r)
-  rolling_speed_rl: abs(speed - (t_r/2)*yaw_rate)
-  rolling_speed_rr: abs(speed + (t_r/2)*yaw_rate)
-  front_lateral_force: -cos(delta)*(tyre_fl.F_y + tyre_fr.F_y) - sin(delta)*(tyre_fl.F_x + tyre_fr.F_x)
-  rear_lateral_force: -(deflection_rl.e + deflection_rr.e)
+  rolling_speed_rl: abs(cos(delta_rl)*(speed - (t_r/2)*yaw_rate) + sin(delta_rl)*(lateral_speed - b*yaw_rate))
+  rolling_speed_rr: abs(cos(delta_rr)*(speed + (t_r/2)*yaw_rate) + sin(delta_rr)*(lateral_speed - b*yaw_rate))
+  front_lateral_force: "-cos(delta_fl)*tyre_fl.F_y - cos(delta_fr)*tyre_fr.F_y - sin(delta_fl)*tyre_fl.F_x - sin(delta_fr)*tyre_fr.F_x"
+  rear_lateral_force: -(cos(delta_rl)*deflection_rl.e + cos(delta_rr)*deflection_rr.e)
 submodels:
   engine:      {file: lib:engine_turbo, signals: {throttle: driver.throttle}}
   converter:   {file: lib:clutch, signals: {clutch: driver.clutch}}
@@ -262,32 +272,34 @@ elements:
   trail_fl: {type: TF, ratio: -t_m}
   trail_fr: {type: TF, ratio: -t_m}
   # front tyres (tyre_combined): along the wheel (road port) and across it (side port)
-  long_u_fl: {type: MTF, ratio: cos(delta)}
-  long_v_fl: {type: MTF, ratio: sin(delta)}
-  long_r_fl: {type: MTF, ratio: a*sin(delta) - (t_f/2)*cos(delta)}
+  long_u_fl: {type: MTF, ratio: cos(delta_fl)}
+  long_v_fl: {type: MTF, ratio: sin(delta_fl)}
+  long_r_fl: {type: MTF, ratio: a*sin(delta_fl) - (t_f/2)*cos(delta_fl)}
   along_fl:  {type: '0'}                 # u_w, the wheel centre's speed along the wheel; F_x
-  steer_u_fl: {type: MTF, ratio: -sin(delta)}
-  steer_v_fl: {type: MTF, ratio: cos(delta)}
-  steer_r_fl: {type: MTF, ratio: a*cos(delta) + (t_f/2)*sin(delta)}
+  steer_u_fl: {type: MTF, ratio: -sin(delta_fl)}
+  steer_v_fl: {type: MTF, ratio: cos(delta_fl)}
+  steer_r_fl: {type: MTF, ratio: a*cos(delta_fl) + (t_f/2)*sin(delta_fl)}
   contact_fl: {type: '0'}                # the contact patch's lateral velocity; F_y
   hold_fl:   {type: Sf, flow: 0}         # no wheel hop: the hub held
-  long_u_fr: {type: MTF, ratio: cos(delta)}
-  long_v_fr: {type: MTF, ratio: sin(delta)}
-  long_r_fr: {type: MTF, ratio: a*sin(delta) + (t_f/2)*cos(delta)}
+  long_u_fr: {type: MTF, ratio: cos(delta_fr)}
+  long_v_fr: {type: MTF, ratio: sin(delta_fr)}
+  long_r_fr: {type: MTF, ratio: a*sin(delta_fr) + (t_f/2)*cos(delta_fr)}
   along_fr:  {type: '0'}
-  steer_u_fr: {type: MTF, ratio: -sin(delta)}
-  steer_v_fr: {type: MTF, ratio: cos(delta)}
-  steer_r_fr: {type: MTF, ratio: a*cos(delta) - (t_f/2)*sin(delta)}
+  steer_u_fr: {type: MTF, ratio: -sin(delta_fr)}
+  steer_v_fr: {type: MTF, ratio: cos(delta_fr)}
+  steer_r_fr: {type: MTF, ratio: a*cos(delta_fr) - (t_f/2)*sin(delta_fr)}
   contact_fr: {type: '0'}
   hold_fr:   {type: Sf, flow: 0}
-  # rear tyres (the handling car's, lateral only: free-rolling)
-  steer_v_rl: {type: TF, ratio: 1}
-  steer_r_rl: {type: TF, ratio: -b}
+  # rear tyres (the handling car's, lateral only: free-rolling), each in its own axes (its toe)
+  steer_u_rl: {type: MTF, ratio: -sin(delta_rl)}
+  steer_v_rl: {type: MTF, ratio: cos(delta_rl)}
+  steer_r_rl: {type: MTF, ratio: -b*cos(delta_rl) + (t_r/2)*sin(delta_rl)}
   contact_rl: {type: '0'}
   deflection_rl: {type: C, effort: "load_rl*mu_rl*sin(C*atan(B_r*slip_rl - E*(B_r*slip_rl - atan(B_r*slip_rl))))"}
   sliding_rl: {type: R, flow: "rolling_speed_rl*deflection_rl.q/sigma"}
-  steer_v_rr: {type: TF, ratio: 1}
-  steer_r_rr: {type: TF, ratio: -b}
+  steer_u_rr: {type: MTF, ratio: -sin(delta_rr)}
+  steer_v_rr: {type: MTF, ratio: cos(delta_rr)}
+  steer_r_rr: {type: MTF, ratio: -b*cos(delta_rr) - (t_r/2)*sin(delta_rr)}
   contact_rr: {type: '0'}
   deflection_rr: {type: C, effort: "load_rr*mu_rr*sin(C*atan(B_r*slip_rr - E*(B_r*slip_rr - atan(B_r*slip_rr))))"}
   sliding_rr: {type: R, flow: "rolling_speed_rr*deflection_rr.q/sigma"}
@@ -393,12 +405,16 @@ bonds:
   - [contact_fr, tyre_fr.side]
   - [tyre_fr.hub, hold_fr]
   # rear tyres
+  - [forward, steer_u_rl]
+  - [steer_u_rl, contact_rl]
   - [axis, steer_v_rl]
   - [steer_v_rl, contact_rl]
   - [yaw, steer_r_rl]
   - [steer_r_rl, contact_rl]
   - [contact_rl, deflection_rl]
   - [contact_rl, sliding_rl]
+  - [forward, steer_u_rr]
+  - [steer_u_rr, contact_rr]
   - [axis, steer_v_rr]
   - [steer_v_rr, contact_rr]
   - [yaw, steer_r_rr]
