@@ -174,7 +174,7 @@ def test_a_grade_pulls_the_handling_chassis_back_by_m_g_sin_over_its_mass(handli
         stepper, _ = launched(handling, int(6.0 / host), lambda t: 0.0)
         held = {"throttle_pedal": 0.3, "clutch_pedal": 1.0}
         results.append(stepper.step({**held, "grade": grade})["acceleration"])
-    expected = values["m"] * 9.80665 * math.sin(math.atan(0.05)) / values["m_eq"]
+    expected = values["m"] * values["g"] * math.sin(math.atan(0.05)) / values["m_eq"]
     assert results[0] - results[1] == pytest.approx(expected, rel=0.02)
 
 

@@ -87,7 +87,7 @@ class Model:
         self.source = source
         self._compiled = {}
         self._equations = {}
-        self._checked_values = set()   # the parameter sets parameter_values has checked the laws with
+        self._checked_values = None    # the last parameter set parameter_values checked the laws with
 
     @classmethod
     def from_file(cls, path: str | Path) -> "Model":
@@ -165,13 +165,14 @@ class Model:
     # -- values ---------------------------------------------------------------------------------
     def parameter_values(self, overrides: dict[str, float] | None = None) -> dict[str, float]:
         """The parameters' values after ``overrides``; the element laws checked with them (a constant
-        law not finite or out of its range is a :class:`ModelError`, graph.check_values), once for
-        each set of values."""
+        law not finite or out of its range is a :class:`ModelError`, graph.check_values), not again
+        for the same values as the call before (a run asks for them several times; a batch's sets
+        are each checked, and nothing is kept but the last)."""
         values = resolve_parameters(self.graph.parameters, overrides, lines=self.graph.parameter_lines)
         key = tuple(sorted(values.items()))
-        if key not in self._checked_values:
+        if key != self._checked_values:
             self.graph.check_values(values)
-            self._checked_values.add(key)
+            self._checked_values = key
         return values
 
     def initial_state(self, state_names, values: dict[str, float]) -> np.ndarray:

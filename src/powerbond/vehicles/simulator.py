@@ -90,20 +90,20 @@ def simulator_text(path: Path) -> str:
 def _steered(tree: dict, path: Path) -> None:
     """The handling chassis's steering wheel on :data:`STEERING` through the servo, the grade's force
     on the forward velocity, :data:`HANDLING_OUTPUTS` (this module's docstring)."""
-    signals = tree.get("signals") or {}
+    signals, parameters = tree.get("signals") or {}, tree.get("parameters") or {}
     absent = [name for name in HANDLING_STEERING if name not in signals]
-    if absent or "forward" not in (tree.get("elements") or {}):
+    if absent or "forward" not in (tree.get("elements") or {}) or not {"m", "g"} <= parameters.keys():
         raise ModelError(Problem("a car on the handling chassis needs its steering-wheel signals "
-                                 f"{', '.join(HANDLING_STEERING)} and its element 'forward' (the chassis of "
-                                 "vehicles/hatch_turbo_handling.yaml)", "MODEL"), source=printable(path))
+                                 f"{', '.join(HANDLING_STEERING)}, its element 'forward' and its parameters m "
+                                 "and g (the chassis of vehicles/hatch_turbo_handling.yaml)", "MODEL"),
+                         source=printable(path))
     signals = {name: value for name, value in signals.items() if name not in HANDLING_SCENARIO}
     signals["delta_sw"] = {"der": "sw_rate"}
     signals["sw_rate"] = "(steering_wheel_angle - delta_sw)/tau_sw"
     tree["signals"] = {**signals, **HANDLING_OUTPUTS}
-    tree["parameters"] = {**(tree.get("parameters") or {}),
-                          "tau_sw": {"value": STEERING_LAG, "unit": "s",
-                                     "description": "the simulator's steering servo (assumed)"}}
-    tree["elements"]["grade_force"] = {"type": "Se", "effort": "-m*9.80665*grade/sqrt(1 + grade**2)"}
+    tree["parameters"] = {**parameters, "tau_sw": {"value": STEERING_LAG, "unit": "s",
+                                                   "description": "the simulator's steering servo (assumed)"}}
+    tree["elements"]["grade_force"] = {"type": "Se", "effort": "-m*g*grade/sqrt(1 + grade**2)"}   # the chassis's g
     tree["bonds"] = [*(tree.get("bonds") or []), ["grade_force", "forward"]]
 
 
