@@ -248,3 +248,74 @@ def test_a_slip_an_event_turns_against_the_friction_reverses_it_at_once(method, 
     assert float(result["J1.f"][-1]) == pytest.approx(23.75, abs=1e-6)
     assert float(result["J2.f"][-1]) == pytest.approx(23.75, abs=1e-6)
     assert float(result["energy:clutch"][-1]) == pytest.approx(82.8125, rel=1e-3 if method == "euler-si" else 1e-6)
+
+
+OPEN_CLUTCH = """
+name: open_clutch
+parameters:
+  A: 37.69911184307752   # 3 w: the slip swings 1 + 3 sin(w t) [rad/s]
+  w: 12.566370614359172  # 2 Hz [rad/s]
+  Tc: 50.0
+  t_e: 0.875             # the capacity rises from here over 50 ms; the slip is then 1 - 3 = -2 rad/s
+parameters_end: 0
+elements:
+  drive: {type: Se, effort: A*cos(w*t)}
+  a: {type: '1'}
+  J1: {type: I, inertia: 1.0, p0: 1.0}
+  b: {type: '1'}
+  J2: {type: I, inertia: 1.0, p0: 0.0}
+  c_in: {type: '0'}
+  c_out: {type: '0'}
+  slip: {type: '1'}
+  clutch: {type: R, friction: "Tc*clamp((t - t_e)/0.05, 0, 1)"}
+bonds:
+  - [drive, a]
+  - [a, J1]
+  - [b, J2]
+  - [a, c_in]
+  - [c_in, slip]
+  - [slip, clutch]
+  - [c_in, c_out]
+  - [c_out, b]
+""".replace("parameters_end: 0\n", "")
+
+
+@pytest.mark.parametrize("method, backend", [("rk4", "auto"), ("ros2", "auto"), ("ros2", "python"),
+                                             ("euler-si", "auto"), ("LSODA", "auto")])
+def test_an_open_clutch_crosses_zero_slip_without_events_and_engages_against_its_direction(method, backend):
+    """No capacity until t_e: J1 runs alone, w1 = 1 + 3 sin(w t), J2 stands, and the slip crosses zero
+    six times — no effort changes there, so no event is located (docs/conventions.md §6). At t_e the
+    slip is -2 rad/s against the direction the start gave it (+1): engage turns the direction as the
+    capacity rises, so the clutch dissipates from the first instant (without engage it would drive
+    the slip apart: negative power), then locks. Throughout, the angular momentum is the drive's
+    impulse, J1 w1 + J2 w2 = 1 + (A/w) sin(w t), and the clutch's energy is the drive's work less the
+    kinetic energy gained."""
+    from powerbond.modelfile import loads_graph
+
+    graph, _ = loads_graph(OPEN_CLUTCH)
+    result = powerbond.Model(graph).simulate(2.0, method=method, dt=1e-3, output_dt=1e-3, backend=backend,
+                                             activity="energy", rtol=1e-10, atol=1e-12)
+    t = np.asarray(result.t)
+    names = [name for _, name in result.events]
+    assert names[:2] == ["clutch.start", "clutch.engage"] and "clutch.lock" in names
+    (engage,) = result.event_times("clutch.engage")
+    assert 0.875 < engage < 0.876
+    assert min(result.event_times("clutch.lock")) > engage
+    w1, w2 = np.asarray(result["J1.f"]), np.asarray(result["J2.f"])
+    before = t <= 0.875
+    tolerance = {"rk4": 1e-6, "LSODA": 1e-5, "ros2": 2e-3}.get(method, 5e-2)   # euler-si: first order
+    assert np.allclose(w1[before], 1 + 3 * np.sin(12.566370614359172 * t[before]), atol=tolerance)
+    assert np.max(np.abs(w2[before])) < 1e-12
+    assert np.allclose(w1 + w2, 1 + 3 * np.sin(12.566370614359172 * t), atol=tolerance)
+    power = np.asarray(result["clutch.e"]) * (w1 - w2)
+    assert np.min(power) > -1e-9
+    dissipated = np.asarray(result["energy:clutch"])
+    assert np.all(np.diff(dissipated) >= -1e-12)
+    kinetic = 0.5 * (w1**2 + w2**2) - 0.5
+    assert dissipated[-1] > 0.5
+    if method == "euler-si":   # its quadratures are forward Euler (§8): first order, not a balance
+        return
+    supplied = -np.asarray(result["energy:drive"])   # a source's energy counts what went into it (§1)
+    assert np.max(np.abs(supplied - kinetic - dissipated)) < tolerance
+    locked = t > max(result.event_times("clutch.lock")) + 1e-6
+    assert np.max(np.abs((w1 - w2)[locked])) < 1e-8

@@ -99,3 +99,34 @@ def test_model_source_with_a_voltage_step_through_the_stepper(tmp_path):
         stepper.step(np.array([]))
     u_c = stepper.state_array[0] / 1e-4
     assert u_c == pytest.approx(5.0 * (1 - math.exp(-0.5 / 0.1)), rel=1e-4)
+
+
+def logistic(backend):
+    """x' = a (1 - x^2) from 0: x(t) = tanh(a t). The Jacobian -2 a x is zero at the start, -2 a at
+    the stable equilibrium x = 1 (x = -1 is the unstable one)."""
+    x, a = sp.symbols("x a")
+    prog = Program(time=t, states=(x,), parameters=(a,), steps=(), outputs=(), derivatives=(a * (1 - x**2),),
+                   jacobian=((0, 0, -2 * a * x),))
+    return compile_program(prog, key="ros2-logistic", backend=backend)
+
+
+@pytest.mark.parametrize("backend", ["c", "python"])
+def test_a_step_whose_start_jacobian_misses_the_stiffness_is_split(backend):
+    """a h = 2: from x = 0, W = I (J = 0 there), so the stage goes to x + h k1 = 2, where f = -600,
+    and the unsplit step ends at x = -2: ROS2 then settled, L-stable, on the unstable equilibrium
+    x = -1, a silent wrong answer. Its second-order correction (-4) is far beyond half its
+    first-order change (2), so the step is split (docs/conventions.md §8) and the run follows
+    tanh(a t) to its stable x = 1."""
+    system = logistic(backend)
+    run = integrate(system, x0=[0.0], params=[200.0], t_end=0.1, method="ros2", dt=0.01, output_dt=0.01)
+    assert run.success
+    exact = np.tanh(200.0 * run.t)
+    assert np.all(run.x[:, 0] > -1e-12) and np.all(run.x[:, 0] < 1.0 + 1e-12)
+    assert np.max(np.abs(run.x[:, 0] - exact)) < 0.07
+    assert abs(run.x[-1, 0] - 1.0) < 1e-6
+
+
+def test_backends_agree_on_split_steps():
+    runs = [integrate(logistic(be), x0=[0.0], params=[200.0], t_end=0.1, method="ros2", dt=0.01, output_dt=0.01)
+            for be in ("c", "python")]
+    np.testing.assert_allclose(runs[0].x, runs[1].x, rtol=0, atol=1e-14)

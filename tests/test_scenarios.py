@@ -85,6 +85,22 @@ def test_step_reaches_100_kmh_and_the_summary_says_so():
     assert "100 km/h at t =" in summary.text()
 
 
+def test_the_wide_open_throttle_step_at_the_default_method_follows_a_resolved_reference():
+    """The step profile opens the throttle from 0 to 1 over 2.00–2.05 s. RK4 at 0.5 ms (the manifold's
+    fill resolved) has the engine rise from 84 to about 99 rad/s by 2.05 s. ROS2 at the sedan's 10 ms
+    once sagged to 54 rad/s there (the manifold's pressure fell while the throttle opened: the W of a
+    step that starts choked sees none of the fill to ambient inside it) and, with a held W, stalled;
+    split steps (docs/conventions.md §8) keep it within a few per cent of the reference."""
+    _, fine, _ = simulate_pedals("sedan", "step", method="rk4", dt=5e-4, output_dt=0.01, energy=False)
+    _, default, _ = simulate_pedals("sedan", "step", output_dt=0.01, energy=False)
+    window = (np.asarray(fine.t) > 1.995) & (np.asarray(fine.t) < 2.5)
+    reference, engine = np.asarray(fine["engine_speed"])[window], np.asarray(default["engine_speed"])[window]
+    assert np.min(np.diff(reference)) > -0.1   # the reference never sags: the throttle only opens
+    assert np.max(np.abs(engine - reference) / reference) < 0.05
+    _, held, _ = simulate_pedals("sedan", "step", energy=False)   # outputs every 0.1 s: the W held over steps
+    assert np.min(np.asarray(held["engine_speed"])[np.asarray(held.t) > 1.9]) > 80
+
+
 def _expected_tractive_energy(cycle, *, mass, crr, drag_area):
     """∫ max(0, m a + C_rr m g + ½ ρ C_d A v²) v dt of the trace: the least energy the wheels must give."""
     t, v = cycle.time, cycle.speed

@@ -8,7 +8,8 @@ Between consecutive stops ``ta < tb``: ``n = ceil(len/dt - 1e-9)`` equal steps; 
 * ROS2: ``W k1 = f(a, x) + gamma h f_t``, ``W k2 = f(b, x + h k1) - 2 k1 - gamma h f_t``,
   ``x+ = x + h (3/2 k1 + 1/2 k2)``, ``f_t = (f(b, x) - f(a, x)) / h``, ``W = I - gamma h J(a, x)``
   held over steps, ``gamma = 1 + 1/sqrt(2)``; the quadratures by the trapezoid of ``f`` at the
-  step's ends;
+  step's ends; a step with ``|x+ - (x + h k1)| > |h k1|/2 + 0.02 max(|x|, scale) + 1e-9`` in a
+  state taken as two half steps, to four halvings (``pb_ros2``);
 * mixed (seed 002): ``(I - h J_SS) k_S = f_S``, ``k_N = f_N``, ``x+ = x + h k``, S the states with
   ``h |J_ii| >= 1/2`` or an exchange ``J_ij J_ji < 0`` with ``h^2 |J_ij J_ji| >= 1/400``
   (docs/conventions.md §8).
@@ -37,6 +38,8 @@ EVENT_STALL = 2e-13
 ROS2_GAMMA = 1.7071067811865475
 #: Steps one LU of ROS2's W serves (PB_ROS2_REUSE).
 ROS2_REUSE = 4
+#: ROS2's split test (PB_ROS2_SPLITS, PB_ROS2_SPLIT_RTOL, PB_ROS2_SPLIT_ATOL in runtime.c).
+ROS2_SPLITS, ROS2_SPLIT_RTOL, ROS2_SPLIT_ATOL = 4, 0.02, 1e-9
 
 
 def _finite(x) -> bool:
@@ -45,15 +48,22 @@ def _finite(x) -> bool:
 
 class Held:
     """The LU of ROS2's W kept over steps (``PB_SCRATCH_HELD`` in runtime.c): made for step ``h``
-    (0: none), served ``age`` steps."""
+    (0: none), served ``age`` steps; ``scale``: the largest |x_i| of the run's accepted steps so far
+    (``PB_SCRATCH_SCALE``); ``forced``/``used``: the halvings a ROS2 step must take (-1: as its split
+    test finds) and those the last one took (``PB_SCRATCH_SPLIT``)."""
 
-    __slots__ = ("h", "age", "lu", "piv")
+    __slots__ = ("h", "age", "lu", "piv", "scale", "forced", "used")
 
     def __init__(self):
         self.drop()
+        self.scale, self.forced, self.used = [], -1, 0
 
     def drop(self) -> None:
         self.h, self.age, self.lu, self.piv = 0.0, 0, None, None
+
+    def rescale(self, x) -> None:
+        """The scales after an accepted step (``pb_rescale``)."""
+        self.scale = [_fmax(s, abs(v)) for s, v in zip(self.scale, x)]
 
 
 def _w_lu(J, n, c):
@@ -97,36 +107,7 @@ def _step(mod, method, ta, tb, x, p, work, held):
         z = _lu_solve(A, piv, [float(v) for v in f[:n]]) + [float(v) for v in f[n:]]
         xn = [xi + h * zi for xi, zi in zip(x, z)]
     elif method == 2:
-        f, s = mod.rhs_list(lo, x, p, work)
-        if s:
-            return s, x
-        n = mod.nxf
-        fb, s = mod.rhs_list(hi, x, p, work)
-        if s:
-            return s, x
-        gh = ROS2_GAMMA * h
-        ft = [gh * (float(b) - float(a)) / (hi - lo) if hi > lo else 0.0 for a, b in zip(f[:n], fb[:n])]
-        if not abs(h - held.h) <= 1e-14 * _fmax(1.0, abs(tb)) or held.age >= ROS2_REUSE:  # runtime.c: the rounding of the times
-            held.h = 0.0
-            J, s = mod.jac_array(lo, x, p, work)
-            if s:
-                return s, x
-            A, piv = _w_lu(J, n, gh)
-            if piv is None:
-                return ERR_SINGULAR, x
-            held.h, held.age, held.lu, held.piv = h, 0, A, piv
-        held.age += 1
-        k1 = _lu_solve(held.lu, held.piv, [float(v) + d for v, d in zip(f[:n], ft)])
-        f2, s = mod.rhs_list(hi, [xi + h * k for xi, k in zip(x, k1)] + list(x[n:]), p, work)
-        if s:
-            return s, x
-        k2 = _lu_solve(held.lu, held.piv, [float(v) - (2.0 * k + d) for v, k, d in zip(f2[:n], k1, ft)])
-        xn = [xi + h * (1.5 * a + 0.5 * c) for xi, a, c in zip(x[:n], k1, k2)]
-        if n < len(x):  # the quadratures: the trapezoid of f at the step's ends
-            f3, s = mod.rhs_list(hi, xn + list(x[n:]), p, work)
-            if s:
-                return s, x
-            xn += [xi + 0.5 * h * (float(a) + float(c)) for xi, a, c in zip(x[n:], f[n:], f3[n:])]
+        return _ros2(mod, ta, tb, x, p, work, held)
     elif method == 3:
         f, s = mod.rhs_list(lo, x, p, work)
         if s:
@@ -152,6 +133,85 @@ def _step(mod, method, ta, tb, x, p, work, held):
     if not _finite(xn):
         return ERR_NONFINITE, x
     return 0, xn
+
+
+def _ros2(mod, ta, tb, x, p, work, held):
+    """One ROS2 step as 2^d equal steps (``pb_ros2``): d is ``held.forced`` (>= 0) or the fewest halvings,
+    to :data:`ROS2_SPLITS`, whose every step passes the split test (:func:`_ros2_once`); split steps
+    hold no LU from before and leave none. ``(status, new_x)``."""
+    forced = held.forced
+    d = forced if forced >= 0 else 0
+    while True:
+        n = 1 << d
+        smooth, xm = True, list(x)
+        if d > 0:
+            held.drop()
+        for j in range(n):
+            a = ta + (tb - ta) * (j / n)
+            b = tb if j + 1 == n else ta + (tb - ta) * ((j + 1) / n)
+            rc, xm, smooth = _ros2_once(mod, a, b, xm, p, work, held)
+            final = forced >= 0 or d >= ROS2_SPLITS
+            if rc == ERR_NONFINITE and not final:  # a blown-up try is split too
+                smooth = False
+                break
+            if rc:
+                return rc, x
+            if final:
+                smooth = True
+            if not smooth:
+                break
+        if smooth:
+            break
+        d += 1
+    if d > 0:
+        held.drop()
+    held.used = d
+    return 0, xm
+
+
+def _ros2_once(mod, ta, tb, x, p, work, held):
+    """One plain ROS2 step: ``(status, new_x, smooth)``, smooth whether ``|x+ - (x + h k1)| <= |h k1|/2
+    + ROS2_SPLIT_RTOL max(|x|, scale) + ROS2_SPLIT_ATOL`` in every state (``pb_ros2_once``)."""
+    h = tb - ta
+    lo, hi = math.nextafter(ta, math.inf), math.nextafter(tb, -math.inf)
+    if lo > hi:
+        lo = hi = 0.5 * (ta + tb)
+    f, s = mod.rhs_list(lo, x, p, work)
+    if s:
+        return s, x, True
+    n = mod.nxf
+    fb, s = mod.rhs_list(hi, x, p, work)
+    if s:
+        return s, x, True
+    gh = ROS2_GAMMA * h
+    ft = [gh * (float(b) - float(a)) / (hi - lo) if hi > lo else 0.0 for a, b in zip(f[:n], fb[:n])]
+    if not abs(h - held.h) <= 1e-14 * _fmax(1.0, abs(tb)) or held.age >= ROS2_REUSE:  # runtime.c: the rounding of the times
+        held.h = 0.0
+        J, s = mod.jac_array(lo, x, p, work)
+        if s:
+            return s, x, True
+        A, piv = _w_lu(J, n, gh)
+        if piv is None:
+            return ERR_SINGULAR, x, True
+        held.h, held.age, held.lu, held.piv = h, 0, A, piv
+    held.age += 1
+    k1 = _lu_solve(held.lu, held.piv, [float(v) + d for v, d in zip(f[:n], ft)])
+    xt = [xi + h * k for xi, k in zip(x, k1)]
+    f2, s = mod.rhs_list(hi, xt + list(x[n:]), p, work)
+    if s:
+        return s, x, True
+    k2 = _lu_solve(held.lu, held.piv, [float(v) - (2.0 * k + d) for v, k, d in zip(f2[:n], k1, ft)])
+    xn = [xi + h * (1.5 * a + 0.5 * c) for xi, a, c in zip(x[:n], k1, k2)]
+    smooth = all(abs(b - c) <= 0.5 * abs(c - a) + ROS2_SPLIT_RTOL * _fmax(abs(a), sc) + ROS2_SPLIT_ATOL
+                 for a, b, c, sc in zip(x, xn, xt, held.scale))
+    if n < len(x):  # the quadratures: the trapezoid of f at the step's ends
+        f3, s = mod.rhs_list(hi, xn + list(x[n:]), p, work)
+        if s:
+            return s, x, smooth
+        xn += [xi + 0.5 * h * (float(a) + float(c)) for xi, a, c in zip(x[n:], f[n:], f3[n:])]
+    if not _finite(xn):
+        return ERR_NONFINITE, x, smooth
+    return 0, xn, smooth
 
 
 def _crossed(direction, ga, gb) -> bool:
@@ -258,6 +318,7 @@ class _Events:
             rc, xn = _step(mod, method, ta, tb, x, p, work, self.held)
             if not rc:
                 x[:] = xn
+                self.held.rescale(x)
             return rc
         def step_from(a, t, xa):
             """x = one step from (a, xa) to t; returns (the event functions there, status)."""
@@ -271,9 +332,11 @@ class _Events:
         a = ta
         while a < tb:
             xa = list(x)
+            self.held.forced = -1
             gb, rc = step_from(a, tb, xa)
             if rc:
                 return rc
+            self.held.forced = self.held.used  # ROS2: this try's halvings serve the trials (pb_advance)
             if method == 2 and self.held.age > 1 and any(self.armed(k, g, gb) for k in range(self.n)):
                 # a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), as
                 # every trial step of locate does (pb_advance in runtime.c)
@@ -315,7 +378,9 @@ class _Events:
                 if stalled > ZENO_LIMIT:
                     return ERR_ZENO
             g[:] = gb
+            self.held.rescale(x)
             a = t_hit
+        self.held.forced = -1
         return 0
 
 
@@ -331,6 +396,7 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
     stops = stops.tolist()
     flags = flags.tolist()
     events = _Events(mod, code, p, work, log_t, log_k)
+    events.held.scale = [abs(v) for v in x]
     k, status = 0, 0
     fail_t = stops[0] if stops else 0.0
 

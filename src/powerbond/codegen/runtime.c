@@ -350,10 +350,27 @@ static int pb_jacobian_fd(double t, const double *x, const double *p, double *J,
  * s[PB_SCRATCH_HELD + 1] the steps it has served. */
 #define PB_ROS2_REUSE 4
 #define PB_SCRATCH_HELD (6 * PB_NX + PB_NX * PB_NX)
-#define PB_SCRATCH_SIZE (PB_SCRATCH_HELD + 2)
+/* s[PB_SCRATCH_SPLIT]: the halvings a ROS2 step must take (-1: as its split test finds, pb_ros2),
+ * s[PB_SCRATCH_SPLIT + 1] the halvings the last step took; s[PB_SCRATCH_SCALE + i]: the largest
+ * |x_i| of the run's accepted steps so far (the split test's scale, pb_rescale) */
+#define PB_SCRATCH_SPLIT (PB_SCRATCH_HELD + 2)
+#define PB_SCRATCH_SCALE (PB_SCRATCH_SPLIT + 2)
+#define PB_SCRATCH_SIZE (PB_SCRATCH_SCALE + PB_NX)
 /* the integer scratch: the pivots (PB_NXA), then the LU's pattern (pb_lu_pattern) */
 #define PB_ISCRATCH_SIZE (PB_NXA + PB_NXA * PB_NXA + 2 * PB_NXA + 2)
 static void pb_drop_jacobian(double *s) { s[PB_SCRATCH_HELD] = 0.0; s[PB_SCRATCH_HELD + 1] = 0.0; }
+/* a run's scratch at its start: no LU held, the states' scales |x| */
+static void pb_scratch_start(double *s, const double *x) {
+    pb_drop_jacobian(s);
+    s[PB_SCRATCH_SPLIT] = -1.0;
+    s[PB_SCRATCH_SPLIT + 1] = 0.0;
+    for (int i = 0; i < PB_NX; ++i) s[PB_SCRATCH_SCALE + i] = fabs(x[i]);
+}
+/* the scales after an accepted step (pb_advance): held over a step's trials, so that the trial steps
+ * of an event's location and the step to the crossing split alike */
+static void pb_rescale(double *s, const double *x) {
+    for (int i = 0; i < PB_NX; ++i) s[PB_SCRATCH_SCALE + i] = fmax(s[PB_SCRATCH_SCALE + i], fabs(x[i]));
+}
 /* W = I - c J over the leading PB_NXF block (the quadratures' rows and columns dropped), J the
  * PB_NX x PB_NX Jacobian in A, compacted in place; then its LU (euler-si: c = h; ros2: gamma h). */
 static int pb_w_lu(double c, double *A, int *piv) {
@@ -366,6 +383,98 @@ static int pb_finite_state(const double *x) {
     for (int i = 0; i < PB_NX; ++i)
         if (!(fabs(x[i]) < PB_STATE_LIMIT)) return 0;
     return 1;
+}
+
+/* One ROS2 step from ta to tb (pb_step's method 2) as 2^d equal steps, d the halvings: those
+ * s[PB_SCRATCH_SPLIT] forces, or else the fewest (to PB_ROS2_SPLITS) whose every step passes the
+ * split test, |x+ - (x + h k1)| <= |h k1| / 2 + rtol max(|x|, scale) + atol in each state (its
+ * second-order correction within half its first-order change and a share of its scale, pb_rescale;
+ * docs/conventions.md §8): a step that fails it had a W that missed a nonlinearity inside it (a
+ * manifold filling from choked flow to ambient within one step at a wide-open-throttle tip-in).
+ * pb_advance forces the halvings of a step's first try on its event location's trial steps and on
+ * the step to the crossing, so that the state is a continuous function of the step's end there.
+ * Split steps hold no LU from before and leave none. x is overwritten only on success. */
+#define PB_ROS2_SPLITS 4
+#define PB_ROS2_SPLIT_RTOL 0.02
+#define PB_ROS2_SPLIT_ATOL 1e-9
+static int pb_ros2_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv, int *smooth);
+static int pb_ros2(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
+    const int forced = (int)s[PB_SCRATCH_SPLIT];
+    double xm[PB_NXA];
+    int d = forced >= 0 ? forced : 0, rc;
+    for (;;) {
+        const int n = 1 << d;
+        int smooth = 1;
+        for (int i = 0; i < PB_NX; ++i) xm[i] = x[i];
+        if (d > 0) pb_drop_jacobian(s);
+        for (int j = 0; j < n && smooth; ++j) {
+            double a = ta + (tb - ta) * ((double)j / (double)n), b = j + 1 == n ? tb : ta + (tb - ta) * ((double)(j + 1) / (double)n);
+            rc = pb_ros2_once(a, b, xm, p, work, s, piv, &smooth);
+            const int final = forced >= 0 || d >= PB_ROS2_SPLITS;
+            if (rc == PB_ERR_NONFINITE && !final) { smooth = 0; continue; }  /* a blown-up try is split too */
+            if (rc) return rc;
+            if (final) smooth = 1;
+        }
+        if (smooth) break;
+        ++d;
+    }
+    if (d > 0) pb_drop_jacobian(s);
+    s[PB_SCRATCH_SPLIT + 1] = (double)d;
+    for (int i = 0; i < PB_NX; ++i) x[i] = xm[i];
+    return 0;
+}
+
+/* One plain ROS2 step (pb_ros2); *smooth: whether it passes the split test. */
+static int pb_ros2_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv, int *smooth) {
+    double h = tb - ta;
+    double lo = nextafter(ta, HUGE_VAL), hi = nextafter(tb, -HUGE_VAL);
+    if (lo > hi) lo = hi = 0.5 * (ta + tb);
+    double *k1 = s, *k2 = s + PB_NX, *k4 = s + 3 * PB_NX, *xt = s + 4 * PB_NX, *xn = s + 5 * PB_NX;
+    int rc;
+    /* ROS2 (Verwer et al. 1999) over the leading PB_NXF states, W = I - gamma h J:
+     *   W k1 = f(ta, x) + gamma h f_t,  W k2 = f(tb, x + h k1) - 2 k1 - gamma h f_t,
+     *   x+ = x + h (3/2 k1 + 1/2 k2),  f_t = (f(tb, x) - f(ta, x)) / h;
+     * order 2 for any W (a W-method), L-stable with gamma = 1 + 1/sqrt(2); without f_t a stiff
+     * state driven by a time signal would lag it by (1 - 1/(2 gamma)) h. The quadratures
+     * take the trapezoid of f(ta, x) and f(tb, x+): at the stage point x + h k1 a stiff state
+     * (a manifold at wide-open throttle) is far from its path, and so the powers read there. */
+    double *A = s + 6 * PB_NX, *held = s + PB_SCRATCH_HELD, *scale = s + PB_SCRATCH_SCALE;
+    const double gh = PB_ROS2_GAMMA * h;
+    if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
+    if ((rc = pb_rhs_impl(hi, x, p, k4, work))) return rc;
+    for (int i = 0; i < PB_NXF; ++i) k4[i] = hi > lo ? gh * (k4[i] - k1[i]) / (hi - lo) : 0.0; /* gamma h df/dt */
+    /* the held LU serves a step of the same length to the rounding of the times only: the trial steps
+     * of an event's location, a hair apart, each take their own W (a W of a neighbour's length made
+     * the located state differ from the bracket's by 1e-6 of a step's change) */
+    if (!(fabs(h - held[0]) <= 1e-14 * fmax(1.0, fabs(tb))) || held[1] >= PB_ROS2_REUSE) {
+        held[0] = 0.0;
+        if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
+        if ((rc = pb_w_lu(gh, A, piv))) return rc;
+        pb_lu_pattern(PB_NXF, A, piv + PB_NXA);
+        held[0] = h;
+        held[1] = 0.0;
+    }
+    held[1] += 1.0;
+    for (int i = 0; i < PB_NXF; ++i) k1[i] += k4[i];
+    pb_lu_solve_sparse(PB_NXF, A, piv, piv + PB_NXA, k1);
+    for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + h * k1[i];
+    for (int i = PB_NXF; i < PB_NX; ++i) xt[i] = x[i];
+    if ((rc = pb_rhs_impl(hi, xt, p, k2, work))) return rc;
+    for (int i = 0; i < PB_NXF; ++i) k2[i] -= 2.0 * k1[i] + k4[i];
+    pb_lu_solve_sparse(PB_NXF, A, piv, piv + PB_NXA, k2);
+    for (int i = 0; i < PB_NXF; ++i) xn[i] = x[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
+    *smooth = 1;
+    for (int i = 0; i < PB_NXF && *smooth; ++i)
+        *smooth = fabs(xn[i] - xt[i]) <= 0.5 * fabs(xt[i] - x[i]) + PB_ROS2_SPLIT_RTOL * fmax(fabs(x[i]), scale[i])
+                                         + PB_ROS2_SPLIT_ATOL;
+    if (PB_NXF < PB_NX) { /* the quadratures: the trapezoid of f at the step's ends */
+        for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i];
+        if ((rc = pb_rhs_impl(hi, xn, p, k4, work))) return rc;
+        for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i] + 0.5 * h * (k1[i] + k4[i]);
+    }
+    if (!pb_finite_state(xn)) return PB_ERR_NONFINITE;
+    for (int i = 0; i < PB_NX; ++i) x[i] = xn[i];
+    return 0;
 }
 
 /* One step of length h from ta to tb; x is overwritten only on success. s: PB_SCRATCH_SIZE doubles.
@@ -396,43 +505,7 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
         pb_lu_solve(PB_NXF, A, piv, k1);
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
     } else if (method == 2) {
-        /* ROS2 (Verwer et al. 1999) over the leading PB_NXF states, W = I - gamma h J:
-         *   W k1 = f(ta, x) + gamma h f_t,  W k2 = f(tb, x + h k1) - 2 k1 - gamma h f_t,
-         *   x+ = x + h (3/2 k1 + 1/2 k2),  f_t = (f(tb, x) - f(ta, x)) / h;
-         * order 2 for any W (a W-method), L-stable with gamma = 1 + 1/sqrt(2); without f_t a stiff
-         * state driven by a time signal would lag it by (1 - 1/(2 gamma)) h. The quadratures
-         * take the trapezoid of f(ta, x) and f(tb, x+): at the stage point x + h k1 a stiff state
-         * (a manifold at wide-open throttle) is far from its path, and so the powers read there. */
-        double *A = s + 6 * PB_NX, *held = s + PB_SCRATCH_HELD;
-        const double gh = PB_ROS2_GAMMA * h;
-        if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
-        if ((rc = pb_rhs_impl(hi, x, p, k4, work))) return rc;
-        for (int i = 0; i < PB_NXF; ++i) k4[i] = hi > lo ? gh * (k4[i] - k1[i]) / (hi - lo) : 0.0; /* gamma h df/dt */
-        /* the held LU serves a step of the same length to the rounding of the times only: the trial steps
-         * of an event's location, a hair apart, each take their own W (a W of a neighbour's length made
-         * the located state differ from the bracket's by 1e-6 of a step's change) */
-        if (!(fabs(h - held[0]) <= 1e-14 * fmax(1.0, fabs(tb))) || held[1] >= PB_ROS2_REUSE) {
-            held[0] = 0.0;
-            if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
-            if ((rc = pb_w_lu(gh, A, piv))) return rc;
-            pb_lu_pattern(PB_NXF, A, piv + PB_NXA);
-            held[0] = h;
-            held[1] = 0.0;
-        }
-        held[1] += 1.0;
-        for (int i = 0; i < PB_NXF; ++i) k1[i] += k4[i];
-        pb_lu_solve_sparse(PB_NXF, A, piv, piv + PB_NXA, k1);
-        for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + h * k1[i];
-        for (int i = PB_NXF; i < PB_NX; ++i) xt[i] = x[i];
-        if ((rc = pb_rhs_impl(hi, xt, p, k2, work))) return rc;
-        for (int i = 0; i < PB_NXF; ++i) k2[i] -= 2.0 * k1[i] + k4[i];
-        pb_lu_solve_sparse(PB_NXF, A, piv, piv + PB_NXA, k2);
-        for (int i = 0; i < PB_NXF; ++i) xn[i] = x[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
-        if (PB_NXF < PB_NX) { /* the quadratures: the trapezoid of f at the step's ends */
-            for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i];
-            if ((rc = pb_rhs_impl(hi, xn, p, k4, work))) return rc;
-            for (int i = PB_NXF; i < PB_NX; ++i) xn[i] = x[i] + 0.5 * h * (k1[i] + k4[i]);
-        }
+        return pb_ros2(ta, tb, x, p, work, s, piv);
     } else if (method == 3) {
         /* mixed Euler (seed 002): the stiff states S semi-implicit, the rest explicit,
          *   (I - h J_SS) k_S = f_S(ta, x),  k_N = f_N(ta, x),  x+ = x + h k;
@@ -553,13 +626,21 @@ static int pb_step_from(int method, double a, double t, const double *xa, double
 /* Advance x from ta to tb, handling the events inside; g holds the event functions at (ta, x). */
 static int pb_advance(int method, double ta, double tb, double *x, double *p, double *work, double *s, int *piv,
                       double *g, pb_log *log) {
-    if (PB_NEVENT == 0) return pb_step(method, ta, tb, x, p, work, s, piv);
+    if (PB_NEVENT == 0) {
+        int rc = pb_step(method, ta, tb, x, p, work, s, piv);
+        if (!rc) pb_rescale(s, x);
+        return rc;
+    }
     double xa[PB_NXA], xt[PB_NXA], gb[2 * PB_NEA], gt[2 * PB_NEA];
     int fired[PB_NEA], rc, stalled = 0;
     double a = ta;
     while (a < tb) {
         for (int i = 0; i < PB_NX; ++i) xa[i] = x[i];
+        s[PB_SCRATCH_SPLIT] = -1.0;
         if ((rc = pb_step_from(method, a, tb, xa, x, p, work, s, piv, gb))) return rc;
+        /* ROS2: the halvings this try took serve the re-step, the trial steps and the step to the
+         * crossing (pb_ros2: the state a continuous function of the step's end) */
+        s[PB_SCRATCH_SPLIT] = s[PB_SCRATCH_SPLIT + 1];
         int any = 0;
         for (int k = 0; k < PB_NEVENT && !any; ++k) any = pb_armed(k, g, gb);
         if (any && method == 2 && s[PB_SCRATCH_HELD + 1] > 1.0) {
@@ -600,8 +681,10 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             if (stalled > PB_ZENO_LIMIT) return PB_ERR_ZENO;
         }
         for (int k = 0; k < 2 * PB_NEA; ++k) g[k] = gb[k];
+        pb_rescale(s, x);
         a = t_hit;
     }
+    s[PB_SCRATCH_SPLIT] = -1.0;
     return 0;
 }
 
@@ -635,7 +718,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
     double *s = (double *)malloc(sizeof(double) * (size_t)PB_SCRATCH_SIZE);
     int *piv = (int *)malloc(sizeof(int) * (size_t)PB_ISCRATCH_SIZE);
     if (!s || !piv) { free(s); free(piv); return PB_ERR_NOMEM; }
-    pb_drop_jacobian(s);
+    pb_scratch_start(s, x);
     if (!pb_finite_state(x)) { rc = PB_ERR_NONFINITE; goto done; }
     if ((rc = pb_start_events(stops[0], x, p, work, g, &log))) goto done;
     if (is_output[0]) {
@@ -695,7 +778,7 @@ int pb_stepper_step(int method, double ta, double tb, double dt, double *x, doub
     pb_log log = {NULL, NULL, 0, 0};
     *fail_t = ta;
     if (method < 0 || method > PB_METHOD_LAST) return PB_ERR_METHOD;
-    pb_drop_jacobian(s);
+    pb_scratch_start(s, x);
     memcpy(x_keep, x, sizeof(double) * PB_NX);
     memcpy(p_keep, p, sizeof(double) * PB_NP);
     memcpy(w_keep, work, sizeof(double) * PB_NWORK);
@@ -902,7 +985,7 @@ static int pb_batch_run(const pb_batch_job *job, pb_batch_scratch *w, int set, d
     memcpy(w->p, job->heads + (size_t)set * (size_t)job->n_head, sizeof(double) * (size_t)job->n_head);
     memcpy(w->x, job->x0 + (size_t)set * PB_NX, sizeof(double) * PB_NX);
     memset(w->work, 0, sizeof(double) * (PB_NWORK + 1));
-    pb_drop_jacobian(w->s);
+    pb_scratch_start(w->s, w->x);
     const int n_stops = pb_batch_stops(job, w->p, w->bps, w->stops, w->is_out);
     const double *stops = w->stops;
     const int y_all = job->y_metrics || job->y_series;

@@ -12,7 +12,10 @@ of the states) from changing,
 an equation linear in ``hold`` for linear inertias; it is solved with the other equations (loops.py).
 Mode changes are events located by the solver, never a sign test inside the right-hand side:
 
-* lock: slipping and f crosses zero → stuck if backward ≤ hold ≤ forward, else it slips the other way;
+* lock: slipping with a capacity (forward > backward) and f crosses zero → stuck if backward ≤ hold ≤
+  forward, else it slips the other way; with no capacity a crossing changes no effort and is not
+  located, and engage (the capacity rising from zero with f against the direction) turns the
+  direction to the sign of f;
 * unlock: stuck and hold rises through forward (slip forward) or falls through backward (backward);
 * reverse: slipping against its direction (−direction · f > SLIP_ZERO) right after another event
   (one that set the slip): the direction turns to the sign of f at once, so the friction never
@@ -87,8 +90,23 @@ def friction_events(form: CausalForm) -> list[EventCode]:
         # other way turns it back at the next crossing); exactly at rest, the way the hold pushes
         moving = sympy.Piecewise((-1, f.flow < 0), (1, f.flow > 0), (pushed, True)) \
             if f.forward is not None else sympy.Integer(-1)
-        events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, FROM_ZERO, slipping,
-                                ((f.stuck, holds), (f.direction, moving))))
+        if f.forward is None:
+            events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, FROM_ZERO, slipping,
+                                    ((f.stuck, holds), (f.direction, moving))))
+        else:
+            # with no capacity the slip's crossings change no effort: they are not located (a converter's
+            # open lock-up clutch crosses at every coupling point), unless the slip starts the step
+            # within SLIP_ZERO of zero (a brake applied to a wheel at rest: the capacity that rises
+            # moves it); engage (the slip beyond SLIP_ZERO: nearer, that is the lock's): a capacity
+            # that rises from zero while the slip runs against the direction turns the direction to
+            # the slip's sign
+            width = f.forward - f.backward
+            events.append(EventCode(f"{f.name}.lock", -f.direction * f.flow, FROM_ZERO,
+                                    sympy.And(slipping, sympy.Or(width > 0, sympy.Abs(f.flow) <= SLIP_ZERO)),
+                                    ((f.stuck, holds), (f.direction, moving))))
+            events.append(EventCode(f"{f.name}.engage", sympy.Min(width, -f.direction * f.flow) - SLIP_ZERO, 1,
+                                    sympy.And(slipping, sympy.Abs(f.flow) > SLIP_ZERO),
+                                    ((f.direction, sympy.Piecewise((-1, f.flow < 0), (1, True))),)))
         events.append(EventCode(f"{f.name}.reverse", -f.direction * f.flow - SLIP_ZERO, AFTER_EVENT, slipping,
                                 ((f.direction, sympy.Piecewise((-1, f.flow < 0), (1, True))),)))
         if f.forward is not None:

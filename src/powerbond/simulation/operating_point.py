@@ -4,8 +4,10 @@
 A friction element is held where its slip is zero and the hold that keeps it so lies within its
 capacity (backward < hold < forward, equations/friction.py), else it slips in the sign of its slip
 (at rest: the way the hold pushes). An operating point taken from a run has a held clutch's slip
-zero only to the lock's root-finding tolerance, so here "zero" is |f| <= SLIP_ZERO (1e-9 rad/s or
-m/s). The holds depend on which others hold (two clutches of a gear share the torque), so the
+zero only to the lock's tolerance (1e-9, ``SLIP_ZERO``) and the integrator's drift while it is held
+(up to 5e-9 rad/s seen on sedan-planetary's band and forward clutch after its 1-2 shift at ROS2
+2 ms), so here "zero" is |f| <= :data:`HELD_SLIP` (1e-6 rad/s or m/s: a clutch that slips at an
+operating point slips far faster, or it would lock). The holds depend on which others hold (two clutches of a gear share the torque), so the
 modes are found together, as an active set: every element at rest is taken as held, and while a
 hold lies outside its capacity the one furthest outside (relative to its capacity) is let slip the
 way its hold pushes. The values are the compiled outputs ``NAME.f``, ``NAME.e`` and ``NAME.hold``:
@@ -18,7 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from powerbond.equations.program import SLIP_ZERO
+#: A slip at most this [rad/s or m/s] counts as zero at an operating point (module docstring).
+HELD_SLIP = 1e-6
 
 
 def friction_modes(system, p: np.ndarray, t: float, x: np.ndarray, frictions: dict[str, bool],
@@ -45,7 +48,7 @@ def friction_modes(system, p: np.ndarray, t: float, x: np.ndarray, frictions: di
         set_mode(name, 0.0, -1.0)
         backward = read(f"{name}.e")
         capacity[name] = (None if frictions[name] else forward, backward)   # a freewheel: no forward capacity
-        held = abs(slip[name]) <= SLIP_ZERO
+        held = abs(slip[name]) <= HELD_SLIP
         set_mode(name, 1.0 if held else 0.0, -1.0 if frictions[name] or (slip[name] < 0 and not held) else 1.0)
     while True:
         worst, excess, way = None, 0.0, 0.0
