@@ -12,10 +12,12 @@ of the states) from changing,
 an equation linear in ``hold`` for linear inertias; it is solved with the other equations (loops.py).
 Mode changes are events located by the solver, never a sign test inside the right-hand side:
 
-* lock: slipping with a capacity (forward > backward) and f crosses zero → stuck if backward ≤ hold ≤
-  forward, else it slips the other way; with no capacity a crossing changes no effort and is not
-  located, and engage (the capacity rising from zero with f against the direction) turns the
-  direction to the sign of f;
+* lock: slipping and f crosses zero → stuck if backward ≤ hold ≤ forward, else it slips the other
+  way; armed where the step starts with a capacity (forward > backward) or with f within SLIP_ZERO
+  of zero: with no capacity a crossing changes no effort and is not located;
+* engage: slipping with |f| > SLIP_ZERO and min(forward − backward, −direction · f) rises through
+  SLIP_ZERO (a capacity rising from zero finds the slip against the direction an unlocated crossing
+  left): the direction turns to the sign of f;
 * unlock: stuck and hold rises through forward (slip forward) or falls through backward (backward);
 * reverse: slipping against its direction (−direction · f > SLIP_ZERO) right after another event
   (one that set the slip): the direction turns to the sign of f at once, so the friction never
