@@ -250,24 +250,24 @@ def test_a_slip_an_event_turns_against_the_friction_reverses_it_at_once(method, 
     assert float(result["energy:clutch"][-1]) == pytest.approx(82.8125, rel=1e-3 if method == "euler-si" else 1e-6)
 
 
-OPEN_CLUTCH = """
+OMEGA = 4 * math.pi   # the drive's 2 Hz [rad/s]; its amplitude 3 OMEGA swings the slip 1 + 3 sin(OMEGA t)
+OPEN_CLUTCH = f"""
 name: open_clutch
 parameters:
-  A: 37.69911184307752   # 3 w: the slip swings 1 + 3 sin(w t) [rad/s]
-  w: 12.566370614359172  # 2 Hz [rad/s]
+  A: {3 * OMEGA!r}
+  w: {OMEGA!r}
   Tc: 50.0
   t_e: 0.875             # the capacity rises from here over 50 ms; the slip is then 1 - 3 = -2 rad/s
-parameters_end: 0
 elements:
-  drive: {type: Se, effort: A*cos(w*t)}
-  a: {type: '1'}
-  J1: {type: I, inertia: 1.0, p0: 1.0}
-  b: {type: '1'}
-  J2: {type: I, inertia: 1.0, p0: 0.0}
-  c_in: {type: '0'}
-  c_out: {type: '0'}
-  slip: {type: '1'}
-  clutch: {type: R, friction: "Tc*clamp((t - t_e)/0.05, 0, 1)"}
+  drive: {{type: Se, effort: A*cos(w*t)}}
+  a: {{type: '1'}}
+  J1: {{type: I, inertia: 1.0, p0: 1.0}}
+  b: {{type: '1'}}
+  J2: {{type: I, inertia: 1.0, p0: 0.0}}
+  c_in: {{type: '0'}}
+  c_out: {{type: '0'}}
+  slip: {{type: '1'}}
+  clutch: {{type: R, friction: "Tc*clamp((t - t_e)/0.05, 0, 1)"}}
 bonds:
   - [drive, a]
   - [a, J1]
@@ -277,7 +277,7 @@ bonds:
   - [slip, clutch]
   - [c_in, c_out]
   - [c_out, b]
-""".replace("parameters_end: 0\n", "")
+"""
 
 
 @pytest.mark.parametrize("method, backend", [("rk4", "auto"), ("ros2", "auto"), ("ros2", "python"),
@@ -304,9 +304,9 @@ def test_an_open_clutch_crosses_zero_slip_without_events_and_engages_against_its
     w1, w2 = np.asarray(result["J1.f"]), np.asarray(result["J2.f"])
     before = t <= 0.875
     tolerance = {"rk4": 1e-6, "LSODA": 1e-5, "ros2": 2e-3}.get(method, 5e-2)   # euler-si: first order
-    assert np.allclose(w1[before], 1 + 3 * np.sin(12.566370614359172 * t[before]), atol=tolerance)
+    assert np.allclose(w1[before], 1 + 3 * np.sin(OMEGA * t[before]), atol=tolerance)
     assert np.max(np.abs(w2[before])) < 1e-12
-    assert np.allclose(w1 + w2, 1 + 3 * np.sin(12.566370614359172 * t), atol=tolerance)
+    assert np.allclose(w1 + w2, 1 + 3 * np.sin(OMEGA * t), atol=tolerance)
     power = np.asarray(result["clutch.e"]) * (w1 - w2)
     assert np.min(power) > -1e-9
     dissipated = np.asarray(result["energy:clutch"])
