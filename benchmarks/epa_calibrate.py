@@ -4,13 +4,18 @@
 car of (a spread sample of) that half's highway (HWFET after its warm-up) and city (FTP-75 from a
 cold start) rows; the default is where the two median signed errors sum to zero (each median taken as
 linear in the peak efficiency between the candidates). The light-pedal landing speed of the shift
-schedules (`transmission.landing_rpm`) is held at its typical value: given to the search as a second
+schedules (`transmission.landing_rpm`) is held at each transmission type's default (spec_driveline.LANDING_RPM): given to the search as a second
 parameter (`--landing A B`), the point where both medians are zero lay at 1860–1890 rpm and 0.42–0.43 (before
 the indicated efficiency rose with speed, spec_engine.speed_factor),
-outside what engines and shift maps show, so it is not calibrated. The other half validates the
-default (benchmarks/epa_test_cars.py reports the two halves apart).
+outside what engines and shift maps show, so it is not calibrated for all types. The dual clutch's
+is: of 1100, 1250, 1400 and 1550 rpm, 1400 gives the least of the larger of its city and highway
+median errors over the calibration half's dual clutches (a peak efficiency held):
 
-    python benchmarks/epa_calibrate.py --landing 1100 --peak 0.40 0.42 --sample 100   # 0.4086
+    python benchmarks/epa_calibrate.py --type dct --landing 1100 1250 1400 1550 --peak 0.4086
+
+The other half validates the defaults (benchmarks/epa_test_cars.py reports the two halves apart).
+
+    python benchmarks/epa_calibrate.py --peak 0.40 0.42 --sample 100   # 0.4115 (each type's landing speed)
 """
 
 from __future__ import annotations
@@ -36,7 +41,7 @@ def specific_power_factor(spec: dict) -> float:
     return default_peak_efficiency(rated) / FUELS[engine["fuel"]].peak_efficiency
 
 
-def median_error(test: str, rows, *, landing: float, peak: float, workers: int) -> float:
+def median_error(test: str, rows, *, landing: float | None, peak: float, workers: int) -> float:
     from powerbond.vehicles.epa_list import spec_of
     from powerbond.vehicles.spec_driveline import LANDING_RPM
 
@@ -45,7 +50,7 @@ def median_error(test: str, rows, *, landing: float, peak: float, workers: int) 
     for _, row in rows.iterrows():
         spec = spec_of(row)
         spec["engine"]["peak_efficiency"] = peak * specific_power_factor(spec)
-        if landing != LANDING_RPM[spec["transmission"]["type"]]:   # a stated landing may go to 1.35 idle
+        if landing is not None and landing != LANDING_RPM[spec["transmission"]["type"]]:   # a stated landing may go to 1.35 idle
             spec["transmission"]["landing_rpm"] = landing
         specs.append(spec)
     with tempfile.TemporaryDirectory() as folder, multiprocessing.Pool(workers) as pool:
@@ -56,27 +61,40 @@ def median_error(test: str, rows, *, landing: float, peak: float, workers: int) 
     return float(np.median(relative[ok]))
 
 
+def _rpm(landing: float | None) -> str:
+    return "by transmission type" if landing is None else f"{landing:.0f} rpm"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--landing", type=float, nargs="+", default=[1100])
-    parser.add_argument("--peak", type=float, nargs=2, default=[0.40, 0.42])
+    parser.add_argument("--landing", type=float, nargs="+", default=[None],
+                        help="one landing speed [rpm] for every car (default: each transmission type's)")
+    parser.add_argument("--peak", type=float, nargs="+", default=[0.40, 0.42],
+                        help="two candidates to interpolate between, or one to hold")
+    parser.add_argument("--type", choices=("automatic", "dct", "manual", "cvt"),
+                        help="only the rows of this transmission type (every row of it, not a sample)")
     parser.add_argument("--sample", type=int, default=100)
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     options = parser.parse_args()
 
-    from powerbond.vehicles.epa_list import calibration_half, test_rows
+    from powerbond.vehicles.epa_list import TRANSMISSIONS, calibration_half, test_rows
 
     samples = {}
     for test, (category, *_) in TESTS.items():
         rows = test_rows(category)
         rows = rows[rows.apply(calibration_half, axis=1)]
+        if options.type is not None:
+            samples[test] = rows[rows["Tested Transmission Type Code"].map(TRANSMISSIONS) == options.type]
+            continue
         samples[test] = rows.iloc[np.linspace(0, len(rows) - 1, min(options.sample, len(rows))).round().astype(int)]
     corners = {}
     for landing, peak in itertools.product(options.landing, options.peak):
         corners[landing, peak] = {test: median_error(test, rows, landing=landing, peak=peak, workers=options.workers)
                                   for test, rows in samples.items()}
         shown = ", ".join(f"{test} {100 * e:+.2f} %" for test, e in corners[landing, peak].items())
-        print(f"landing {landing:.0f} rpm, peak efficiency {peak:.3f}: median errors {shown}", flush=True)
+        print(f"landing {_rpm(landing)}, peak efficiency {peak:.3f}: median errors {shown}", flush=True)
+    if len(options.peak) != 2:
+        return
     low, high = options.peak
     for landing in options.landing:
         total = {peak: sum(corners[landing, peak].values()) for peak in options.peak}
@@ -84,7 +102,7 @@ def main() -> None:
         share = (peak - low) / (high - low)
         medians = ", ".join(f"{test} {100 * ((1 - share) * corners[landing, low][test] + share * corners[landing, high][test]):+.2f} %"
                             for test in samples)
-        print(f"landing {landing:.0f} rpm: the medians sum to zero at peak efficiency {peak:.4f} ({medians})")
+        print(f"landing {_rpm(landing)}: the medians sum to zero at peak efficiency {peak:.4f} ({medians})")
     if len(options.landing) == 2:
         # each median as a + b s + c eta (least squares over the four corners): both zero
         points = np.array([[1.0, s, p] for s, p in corners])

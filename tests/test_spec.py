@@ -270,3 +270,28 @@ def test_the_coast_down_body_fills_the_sedans_body_slot():
     gives the driver its road-load estimate."""
     outcome = CliRunner().invoke(main, ["vehicle", "simulate", "--part", "body=body_roadload", "--pedals", "step"])
     assert outcome.exit_code == 0, outcome.output
+
+
+@pytest.mark.parametrize("kind, landing_rpm", [("automatic", 1100.0), ("dct", 1400.0)])
+def test_a_light_pedal_upshift_lands_at_the_types_default_speed(kind, landing_rpm, tmp_path):
+    """Without a stated landing_rpm the written schedule shifts up at a light pedal where the next
+    gear lands at the type's default (1100 rpm; a dual clutch 1400 rpm, docs/vehicles.md), 1.6 idle at
+    least: up(g, 0) = w_0 r_g / r_(g+1), by hand from the written ratios (written to 1e-3 rad/s), and
+    the default is named."""
+    import math
+    from pathlib import Path
+
+    from powerbond.vehicles.compose import spec_vehicle
+    from powerbond.vehicles.slots import load_vehicle
+
+    spec = tmp_path / f"{kind}.yaml"
+    spec.write_text(spec_text(transmission__type=kind), encoding="utf-8")
+    written = spec_vehicle(Path(spec))
+    assert "transmission.landing_rpm" in written.defaults
+    car = tmp_path / "car.yaml"
+    car.write_text(written.text, encoding="utf-8")
+    graph = load_vehicle(car).graph
+    ratios = [graph.tables["gearbox.ratios"](g) for g in range(1, 7)]
+    w_0 = max(landing_rpm * 2 * math.pi / 60, 1.6 * graph.parameters["engine.w_idle"].value)
+    for gear in range(1, 6):
+        assert graph.tables["gearbox.up"](gear, 0.0) == pytest.approx(w_0 * ratios[gear - 1] / ratios[gear], abs=1e-3)

@@ -41,13 +41,14 @@ over FTP-75 against what the list measured (2.4 % with it: benchmarks/epa_twins.
 Combustion Engine Fundamentals, eq. 13.15) scaled by s = 0.7 for today's low-friction engines (an
 assumption), ``p_pump`` = 0.5 bar at a closed throttle (0 for a diesel). The indicated efficiency e
 is set so that the best brake efficiency over the map, max T w / (Q m_f) at full load, is the
-engine's ``peak_efficiency``. Its default for gasoline, 0.409 up to 80 kW/L, less 8.5 % in
+engine's ``peak_efficiency``. Its default for gasoline, 0.4115 up to 80 kW/L, less 8.5 % in
 proportion to the specific power up to 120 kW/L (:func:`default_peak_efficiency`: the compression
 ratio of a boosted engine, an assumption), is *calibrated*: the median errors of the city
 (FTP-75 from a cold start) and the highway (HWFET after its warm-up) fuel economy sum to zero there
-on the calibration half of the EPA Test Car List MY2022 (benchmarks/epa_calibrate.py: 0.4086 on 100
-city and 100 highway cars of it, the medians then +1.95 % and −1.95 %; EPA's engine benchmarking finds 0.36 to 0.41 for 2013–2020 engines); the other half validates
-it (docs/benchmarks-epa.md). Diesel: 0.42, a typical value, not calibrated (no diesel rows here).
+on the calibration half of the EPA Test Car List MY2022 (benchmarks/epa_calibrate.py: 0.4115 on 100
+city and 100 highway cars of it, with the dual clutch's landing speed of spec_driveline.LANDING_RPM,
+the medians then +1.34 % and −1.34 %; EPA's engine benchmarking finds 0.36 to 0.41 for 2013–2020
+engines); the other half validates it (docs/benchmarks-epa.md). Diesel: 0.42, a typical value, not calibrated (no diesel rows here).
 """
 
 from __future__ import annotations
@@ -82,7 +83,7 @@ class FuelKind:
 FUELS = {
     # Tier 2 certification gasoline, E0: 0.745 kg/L, 43.4 MJ/kg, carbon 0.866 (as FuelProperties); diesel
     # EN 590-like, its carbon 0.862: CO2MPAS's 3.16 g CO2 per g of diesel (co2mpas/defaults.py) × 12.011/44.01
-    "gasoline": FuelKind(43.4e6, 0.745, 6000, 5500, 700, 0.409, 0.5, 0.7, 0.05, False, 0.866, True),
+    "gasoline": FuelKind(43.4e6, 0.745, 6000, 5500, 700, 0.4115, 0.5, 0.7, 0.05, False, 0.866, True),
     "diesel": FuelKind(42.8e6, 0.832, 3800, 3800, 750, 0.42, 0.0, 0.63, 0.10, True, 0.862, False),
 }
 BOOSTED_BMEP = 14 * BAR
