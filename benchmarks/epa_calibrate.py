@@ -4,7 +4,7 @@
 car of (a spread sample of) that half's highway (HWFET after its warm-up) and city (FTP-75 from a
 cold start) rows; the default is where the two median signed errors sum to zero (each median taken as
 linear in the peak efficiency between the candidates). The light-pedal landing speed of the shift
-schedules (`transmission.landing_rpm`) is held at each transmission type's default (spec_driveline.LANDING_RPM): given to the search as a second
+schedules (`transmission.landing_rpm`) is held at each transmission type's default (spec_driveline.default_landing_rpm): given to the search as a second
 parameter (`--landing A B`), the point where both medians are zero lay at 1860–1890 rpm and 0.42–0.43 (before
 the indicated efficiency rose with speed, spec_engine.speed_factor),
 outside what engines and shift maps show, so it is not calibrated for all types. The dual clutch's
@@ -43,14 +43,15 @@ def specific_power_factor(spec: dict) -> float:
 
 def median_error(test: str, rows, *, landing: float | None, peak: float, workers: int) -> float:
     from powerbond.vehicles.epa_list import spec_of
-    from powerbond.vehicles.spec_driveline import LANDING_RPM
+    from powerbond.vehicles.spec_driveline import default_landing_rpm
 
     _, cycle, start, _, _ = TESTS[test]
     specs = []
     for _, row in rows.iterrows():
         spec = spec_of(row)
         spec["engine"]["peak_efficiency"] = peak * specific_power_factor(spec)
-        if landing is not None and landing != LANDING_RPM[spec["transmission"]["type"]]:   # a stated landing may go to 1.35 idle
+        if landing is not None and landing != default_landing_rpm(spec["transmission"]["type"], spec["engine"]["fuel"]):
+            # a stated landing may go to 1.35 idle
             spec["transmission"]["landing_rpm"] = landing
         specs.append(spec)
     with tempfile.TemporaryDirectory() as folder, multiprocessing.Pool(workers) as pool:

@@ -272,12 +272,13 @@ def test_the_coast_down_body_fills_the_sedans_body_slot():
     assert outcome.exit_code == 0, outcome.output
 
 
-@pytest.mark.parametrize("kind, landing_rpm", [("automatic", 1100.0), ("dct", 1400.0)])
-def test_a_light_pedal_upshift_lands_at_the_types_default_speed(kind, landing_rpm, tmp_path):
+@pytest.mark.parametrize("kind, fuel, landing_rpm", [("automatic", "gasoline", 1100.0), ("dct", "gasoline", 1400.0),
+                                                     ("dct", "diesel", 1100.0)])
+def test_a_light_pedal_upshift_lands_at_the_types_default_speed(kind, fuel, landing_rpm, tmp_path):
     """Without a stated landing_rpm the written schedule shifts up at a light pedal where the next
-    gear lands at the type's default (1100 rpm; a dual clutch 1400 rpm, docs/vehicles.md), 1.6 idle at
-    least: up(g, 0) = w_0 r_g / r_(g+1), by hand from the written ratios (written to 1e-3 rad/s), and
-    the default is named."""
+    gear lands at the type's default (1100 rpm; a gasoline dual clutch 1400 rpm, docs/vehicles.md),
+    1.6 idle at least: up(g, 0) = w_0 r_g / r_(g+1), by hand from the written ratios (written to
+    1e-3 rad/s), and the default is named."""
     import math
     from pathlib import Path
 
@@ -285,7 +286,7 @@ def test_a_light_pedal_upshift_lands_at_the_types_default_speed(kind, landing_rp
     from powerbond.vehicles.slots import load_vehicle
 
     spec = tmp_path / f"{kind}.yaml"
-    spec.write_text(spec_text(transmission__type=kind), encoding="utf-8")
+    spec.write_text(spec_text(transmission__type=kind, engine__fuel=fuel), encoding="utf-8")
     written = spec_vehicle(Path(spec))
     assert "transmission.landing_rpm" in written.defaults
     car = tmp_path / "car.yaml"

@@ -11,8 +11,8 @@ terms, the CVT's ratio range and the torque converter's size (docs/vehicles.md "
   r_w = 0.305 m (m / 1300 kg)^(1/3) (the sedan's 195/55 R15 at 1300 kg, growing with the mass).
 * **Shift schedule** (engine terms: the input shaft's speed in the present gear), pedal axis
   0, 0.25, 0.5, 0.75, 1: after an upshift the engine lands at
-  w_land(p) = w_0 + (0.92 w_P r_(g+1)/r_g − w_0) p³, w_0 = max(1.6 w_idle, 1100 rpm; a dual clutch
-  1400 rpm, :data:`LANDING_RPM`) (economy at a light pedal, near the power peak at full pedal);
+  w_land(p) = w_0 + (0.92 w_P r_(g+1)/r_g − w_0) p³, w_0 = max(1.6 w_idle, 1100 rpm; a gasoline dual
+  clutch 1400 rpm, :func:`default_landing_rpm`) (economy at a light pedal, near the power peak at full pedal);
   up(g, p) = w_land(p) r_g / r_(g+1) and down(g + 1, p) = 0.75 w_land(p): the hysteresis is 25 % of
   the landing speed (more than the pedal rises by after an upshift: the same power at a lower speed),
   and at full pedal the engine is kept between 0.69 and 0.92 w_P (kick-down). A manual (or any gearbox given
@@ -78,11 +78,18 @@ def spread_ratios(gears: int, *, top: float, kind: str) -> list[float]:
     return [top * spread ** (((gears - k) / (gears - 1)) ** PROGRESSION) for k in range(1, gears + 1)]
 
 
-#: The light-pedal landing speed w_0 [rpm] by transmission type when a spec gives none: 1100 rpm is
-#: typical of shift maps; the dual clutch's 1400 is *calibrated* (no converter to damp the driveline
-#: at a lugging engine; of 1100, 1250, 1400 and 1550 rpm the one where the larger of its city and
-#: highway median errors on the calibration half of the EPA list is least: docs/procedures.md).
-LANDING_RPM = {"automatic": 1100.0, "dct": 1400.0, "manual": 1100.0, "cvt": 1100.0}
+#: The light-pedal landing speed w_0 [rpm] by transmission type when a spec gives none: typical of
+#: shift maps (a diesel lugs at 1000 rpm after an upshift, as the CO2MPAS log shows: docs/validation.md).
+LANDING_RPM = {"automatic": 1100.0, "dct": 1100.0, "manual": 1100.0, "cvt": 1100.0}
+#: A gasoline dual clutch's, *calibrated*: with no converter to damp the driveline of a lugging
+#: engine, of 1100, 1250, 1400 and 1550 rpm the one where the larger of its city and highway median
+#: errors over the calibration half's dual clutches of the EPA list is least (docs/vehicles.md).
+GASOLINE_DCT_LANDING_RPM = 1400.0
+
+
+def default_landing_rpm(kind: str, fuel: str) -> float:
+    """w_0 [rpm] of a transmission type and fuel without a stated landing speed."""
+    return GASOLINE_DCT_LANDING_RPM if (kind, fuel) == ("dct", "gasoline") else LANDING_RPM[kind]
 
 
 #: The least light-pedal landing speed over idle: 1.6 for the default landing (its downshift, 0.75 of

@@ -46,7 +46,7 @@ proportion to the specific power up to 120 kW/L (:func:`default_peak_efficiency`
 ratio of a boosted engine, an assumption), is *calibrated*: the median errors of the city
 (FTP-75 from a cold start) and the highway (HWFET after its warm-up) fuel economy sum to zero there
 on the calibration half of the EPA Test Car List MY2022 (benchmarks/epa_calibrate.py: 0.4115 on 100
-city and 100 highway cars of it, with the dual clutch's landing speed of spec_driveline.LANDING_RPM,
+city and 100 highway cars of it, with the dual clutch's landing speed of spec_driveline.default_landing_rpm,
 the medians then +1.34 % and −1.34 %; EPA's engine benchmarking finds 0.36 to 0.41 for 2013–2020
 engines); the other half validates it (docs/benchmarks-epa.md). Diesel: 0.42, a typical value, not calibrated (no diesel rows here).
 """

@@ -191,8 +191,10 @@ class _Design:
         landing = get("transmission.landing_rpm")
         floor = driveline.STATED_LANDING_FLOOR if landing is not None else driveline.LANDING_FLOOR
         if landing is None:
-            landing = self.default("transmission.landing_rpm", driveline.LANDING_RPM[self.kind],
-                                   f"the {self.kind} default")
+            fuel = get("engine.fuel")
+            landing = self.default("transmission.landing_rpm", driveline.default_landing_rpm(self.kind, fuel),
+                                   "the gasoline dct default (calibrated)" if (self.kind, fuel) == ("dct", "gasoline")
+                                   else f"the {self.kind} default")
         w_0 = driveline.landing_speeds(idle=self.rating.idle_speed, rpm=landing, floor=floor)
         lands = f"max({floor:g} idle, landing_rpm) = {w_0 / rpm:.0f} rpm"
         gearbox = self.slots.setdefault("gearbox", Slot("lib:cvt" if self.kind == "cvt" else "lib:gearbox_auto"))
