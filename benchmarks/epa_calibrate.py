@@ -93,7 +93,7 @@ def main() -> None:
         corners[landing, peak] = {test: median_error(test, rows, landing=landing, peak=peak, workers=options.workers)
                                   for test, rows in samples.items()}
         shown = ", ".join(f"{test} {100 * e:+.2f} %" for test, e in corners[landing, peak].items())
-        print(f"landing {_rpm(landing)}, peak efficiency {peak:.3f}: median errors {shown}", flush=True)
+        print(f"landing {_rpm(landing)}, peak efficiency {peak:.4g}: median errors {shown}", flush=True)
     if len(options.peak) != 2:
         return
     low, high = options.peak
