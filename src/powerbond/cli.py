@@ -153,22 +153,30 @@ def _run_settings(loaded, t_end, dt, method, output_dt, rtol, atol, sets, input_
 @click.option("--bonds", is_flag=True, help="Also write every bond's effort, flow and power.")
 @click.option("--plot", type=OutputFile(*PLOT_SUFFIXES), help="Plot chosen signals to FILE.png (or .svg, .pdf).")
 @click.option("--signals", help="Comma-separated signals to plot (default: the states).")
+@click.option("--columns", help="Comma-separated columns to write after t (default all); the run then "
+                                "computes and keeps only the outputs these and --signals need.")
 @guarded
-def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, out, bonds, plot, signals):
+def simulate(model, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend, out, bonds, plot, signals,
+             columns):
     """Simulate MODEL and write/plot the results."""
     loaded = _load(model)
-    chosen = [s.strip() for s in signals.split(",") if s.strip()] if signals else None
+    chosen = _names(signals)
+    written = _names(columns)
+    if written is not None and bonds:
+        raise click.UsageError("--bonds writes every bond's columns; name them in --columns instead")
     settings = _run_settings(loaded, t_end, dt, method, output_dt, rtol, atol, sets, input_specs, backend)
+    if written is not None:
+        settings["outputs"] = written + (chosen or [])
     bar = Progress(loaded.name)
     try:
         result = loaded.simulate(settings.pop("t_end"), progress=bar, **settings)
     except SimulationError as error:
         bar.close()
         if error.partial is not None:
-            _write(error.partial, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
+            _write(error.partial, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name, columns=written)
         raise
     bar.close()
-    _write(result, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name)
+    _write(result, out=out, bonds=bonds, plot=plot, signals=chosen, title=loaded.name, columns=written)
     click.echo(f"{loaded.name}: simulated {result.t[-1]:g} s with {result.method}, {len(result.t)} samples"
                + (f" → {out}" if out else "") + (f", plot → {plot}" if plot else ""))
 
@@ -310,9 +318,14 @@ def bode(model, sets, input_name, output_name, low, high, points, out, plot):
         bode_plot(frequencies, magnitude, phase, writable(plot), title=f"{loaded.name}: {output_name} / {input_name}")
 
 
-def _write(result, *, out, bonds, plot, signals, title):
+def _names(text: str | None) -> list[str] | None:
+    """The names of a comma-separated option (None when not given)."""
+    return [name.strip() for name in text.split(",") if name.strip()] if text else None
+
+
+def _write(result, *, out, bonds, plot, signals, title, columns=None):
     if out:
-        result.write(writable(out), bonds=bonds)
+        result.write(writable(out), bonds=bonds, columns=columns)
     if plot:
         from powerbond.simulation.plot import plot_result
 

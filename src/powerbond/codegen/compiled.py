@@ -286,14 +286,16 @@ class CompiledSystem:
         metrics[failed] = np.nan
         return BatchRun(metrics=metrics, series=series, status=status, fail_time=fail_t, n_events=n_events)
 
-    def integrate_fixed(self, method: str, stops, is_output, x0, p, dt: float, *,
+    def integrate_fixed(self, method: str, stops, is_output, x0, p, dt: float, *, keep=None,
                         progress: Callable[[float], None] | None = None) -> FixedStepRun:
         """Fixed-step run over the sorted ``stops`` (``ceil(len/dt)`` equal steps between two stops).
 
         ``method``: ``"rk4"`` (classic Runge–Kutta), ``"euler-si"`` (x+ = x + h (I - hJ)^-1 f(x)) or
         ``"ros2"`` (the two-stage Rosenbrock method of Verwer et al.) or ``"mixed"`` (seed 002's Euler: the
         stiff states semi-implicit, the rest explicit); docs/conventions.md §8.
-        Rows are written at stops flagged in ``is_output``. Never raises for a run-time failure.
+        Rows are written at stops flagged in ``is_output``: the state and the outputs whose indices
+        ``keep`` lists (default all; none computed for an empty ``keep``), ``out_y``'s columns in
+        that order. Never raises for a run-time failure.
         With ``progress``, the run goes on in a thread and ``progress(share of rows written)`` is
         called about ten times a second from this one (rows not yet written hold NaN).
         """
@@ -311,11 +313,15 @@ class CompiledSystem:
         n_rows = int(np.count_nonzero(flags))
         x = self._vec(x0, self.n_states, "x0").copy()
         p = self._params(p).copy()
+        if keep is not None:
+            keep = np.ascontiguousarray(keep, dtype=np.int32).reshape(-1)
+            if keep.size and (keep.min() < 0 or keep.max() >= self.n_outputs):
+                raise ValueError(f"keep must index the {self.n_outputs} outputs")
         out_x = np.full((n_rows, self.n_states), np.nan)
-        out_y = np.empty((n_rows, self.n_outputs))
+        out_y = np.empty((n_rows, self.n_outputs if keep is None else keep.size))
         capacity = LOG_CAPACITY if self.event_names else 1
         log_t, log_k = np.empty(capacity), np.empty(capacity, dtype=np.int32)
-        arguments = (code, stops, flags, float(dt), x, p, self._work, out_x, out_y, log_t, log_k)
+        arguments = (code, stops, flags, float(dt), x, p, self._work, out_x, out_y, keep, log_t, log_k)
         if progress is None or n_rows == 0 or self.n_states == 0:
             status, n_written, fail_t, n_log = self._impl.integrate(*arguments)
         else:
@@ -466,16 +472,24 @@ class _CLibrary:
 
         return start, step, n_log
 
-    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y, log_t, log_k):
+    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y, keep, log_t, log_k):
         ffi = self._ffi
         fail_t = ffi.new("double *")
         n_written = ffi.new("int *")
         n_log = ffi.new("int *")
         status = self._lib.pb_integrate(code, len(stops), self._d(stops), ffi.from_buffer("int[]", flags), dt,
                                         self._d(x), self._d(p), self._d(work), self._d(out_x), self._d(out_y),
-                                        fail_t, n_written, self._d(log_t), ffi.from_buffer("int[]", log_k),
+                                        *_keep_arguments(ffi, keep), fail_t, n_written, self._d(log_t), ffi.from_buffer("int[]", log_k),
                                         len(log_t), n_log)
         return status, n_written[0], fail_t[0], n_log[0]
+
+
+def _keep_arguments(ffi, keep: np.ndarray | None) -> tuple:
+    """``keep, n_keep`` of pb_integrate: NULL for every output, else the indices (a non-NULL pointer
+    with n_keep 0 for none)."""
+    if keep is None:
+        return ffi.NULL, -1
+    return (ffi.from_buffer("int[]", keep) if keep.size else ffi.new("int[1]")), int(keep.size)
 
 
 def load_system(meta: dict, artifact: Path, *, source: str | None = None) -> CompiledSystem:

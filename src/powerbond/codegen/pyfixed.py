@@ -389,8 +389,8 @@ def _fmax(a, b):
     return b if a != a else (a if b != b else (a if a > b else b))
 
 
-def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x, out_y, log_t, log_k):
-    """Same contract as ``pb_integrate``: returns ``(status, n_written, fail_t, n_log)``; ``x_arr``
+def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x, out_y, keep, log_t, log_k):
+    """Same contract as ``pb_integrate`` (a row holds every output, or those ``keep`` lists): returns ``(status, n_written, fail_t, n_log)``; ``x_arr``
     ends at the last good state, ``p_arr`` holds the discrete variables as the events left them and
     the events are logged in ``log_t``/``log_k`` (up to their length; ``n_log`` counts them all)."""
     x, p, work = x_arr.tolist(), p_arr.tolist(), work_arr.tolist()
@@ -401,11 +401,15 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
     k, status = 0, 0
     fail_t = stops[0] if stops else 0.0
 
+    keep = None if keep is None else keep.tolist()
+
     def row(t):
         nonlocal k
         out_x[k, :] = x
-        y, s = mod.out_list(t, x, p, work)
-        out_y[k, :] = y
+        s = 0
+        if keep is None or keep:
+            y, s = mod.out_list(t, x, p, work)
+            out_y[k, :] = y if keep is None else [y[i] for i in keep]
         if not s:
             k += 1
         return s

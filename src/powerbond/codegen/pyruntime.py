@@ -423,11 +423,11 @@ class PythonModule:
         work[:] = w
         return status
 
-    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y, log_t, log_k):
+    def integrate(self, code, stops, flags, dt, x, p, work, out_x, out_y, keep, log_t, log_k):
         """``pb_integrate``: returns ``(status, n_written, fail_t, n_log)``; ``x`` and ``p`` change in place."""
         from powerbond.codegen.pyfixed import integrate_python
 
-        return integrate_python(self, code, stops, flags, dt, x, p, work, out_x, out_y, log_t, log_k)
+        return integrate_python(self, code, stops, flags, dt, x, p, work, out_x, out_y, keep, log_t, log_k)
 
 
 __all__ = ["PythonModule", "ERR_METHOD", "ERR_NONFINITE", "ERR_SINGULAR", "ERR_ZENO", "STATE_LIMIT", "pb_lookup1",

@@ -544,11 +544,18 @@ static int pb_step(int method, double ta, double tb, double *x, const double *p,
     return 0;
 }
 
-static int pb_write_row(int k, double t, const double *x, const double *p, double *work, double *out_x, double *out_y) {
+/* Row k: the state, and every output (keep NULL) or the n_keep outputs y[keep[i]] (none computed,
+ * and so no implicit block checked at the row, when n_keep is 0). */
+static int pb_write_row(int k, double t, const double *x, const double *p, double *work, double *out_x, double *out_y,
+                        const int *keep, int n_keep) {
     for (int i = 0; i < PB_NX; ++i) out_x[(long)k * PB_NX + i] = x[i];
+    if (keep && n_keep <= 0) return 0;
     double y[PB_NYA];
     int rc = pb_outputs_impl(t, x, p, y, work);
-    for (int i = 0; i < PB_NY; ++i) out_y[(long)k * PB_NY + i] = y[i];
+    if (!keep)
+        for (int i = 0; i < PB_NY; ++i) out_y[(long)k * PB_NY + i] = y[i];
+    else
+        for (int i = 0; i < n_keep; ++i) out_y[(long)k * n_keep + i] = y[keep[i]];
     return rc;
 }
 
@@ -701,12 +708,13 @@ static int pb_start_events(double t0, double *x, double *p, double *work, double
 }
 
 /* Whole fixed-step run: between consecutive stops ceil(len/dt_max) equal steps; rows at stops
- * flagged is_output. Events change x and the discrete entries of p (the caller's copy) and are
+ * flagged is_output, each the state and the outputs (every one for keep NULL, else the n_keep listed
+ * in keep). Events change x and the discrete entries of p (the caller's copy) and are
  * logged (time, index) up to log_cap entries; *n_log counts them all. On failure: returns the code,
  * *fail_t = time of the last good state left in x. */
 int pb_integrate(int method, int n_stops, const double *stops, const int *is_output, double dt_max, double *x,
-                 double *p, double *work, double *out_x, double *out_y, double *fail_t, int *n_written,
-                 double *log_t, int *log_k, int log_cap, int *n_log) {
+                 double *p, double *work, double *out_x, double *out_y, const int *keep, int n_keep,
+                 double *fail_t, int *n_written, double *log_t, int *log_k, int log_cap, int *n_log) {
     int k = 0, rc = 0;
     double g[2 * PB_NEA];
     pb_log log = {log_t, log_k, log_cap, 0};
@@ -722,7 +730,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
     if (!pb_finite_state(x)) { rc = PB_ERR_NONFINITE; goto done; }
     if ((rc = pb_start_events(stops[0], x, p, work, g, &log))) goto done;
     if (is_output[0]) {
-        if ((rc = pb_write_row(k, stops[0], x, p, work, out_x, out_y))) goto done;
+        if ((rc = pb_write_row(k, stops[0], x, p, work, out_x, out_y, keep, n_keep))) goto done;
         *n_written = ++k;
     }
     for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
@@ -739,7 +747,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
         }
         *fail_t = tb;
         if (is_output[sidx + 1]) {
-            if ((rc = pb_write_row(k, tb, x, p, work, out_x, out_y))) goto done;
+            if ((rc = pb_write_row(k, tb, x, p, work, out_x, out_y, keep, n_keep))) goto done;
             *n_written = ++k;
         }
     }

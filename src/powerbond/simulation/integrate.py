@@ -131,9 +131,11 @@ def run_problems(*, t0: float = 0.0, t_end, dt=None, output_dt, rtol=1e-6, atol=
 
 def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: float, method: str,
               dt: float | None = None, output_dt: float, rtol: float = 1e-6, atol: float = 1e-9,
-              progress=None) -> RawRun:
+              keep=None, progress=None) -> RawRun:
     """Integrate ``system`` from ``x0`` at ``t0`` to ``t_end`` [s]; see the module docstring.
-    ``progress(share done)`` is called now and then during a fixed-step run (``integrate_fixed``)."""
+    The rows hold the outputs whose indices ``keep`` lists (default all; a fixed-step run computes
+    none for an empty ``keep``). ``progress(share done)`` is called now and then during a
+    fixed-step run (``integrate_fixed``)."""
     key = str(method).lower()
     if key not in FIXED and key not in SCIPY:
         raise ValueError(f"unknown integration method {method!r}; choose one of {', '.join(METHODS)}")
@@ -155,15 +157,18 @@ def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: flo
         bps = np.empty(0)
     bps = np.unique(bps[np.isfinite(bps) & (bps > t0) & (bps < t_end)])
     if key in FIXED:
-        return _fixed(system, key, times, bps, x0, p, float(dt), progress)
+        return _fixed(system, key, times, bps, x0, p, float(dt), keep, progress)
     max_step = float(dt) if dt is not None else math.inf
-    return _scipy(system, SCIPY[key], times, bps, x0, p, rtol=rtol, atol=atol, max_step=max_step)
+    run = _scipy(system, SCIPY[key], times, bps, x0, p, rtol=rtol, atol=atol, max_step=max_step)
+    if keep is not None:
+        run.y = run.y[:, np.asarray(keep, dtype=int)]
+    return run
 
 
-def _fixed(system, method, times, bps, x0, p, dt, progress=None) -> RawRun:
+def _fixed(system, method, times, bps, x0, p, dt, keep, progress=None) -> RawRun:
     stops = np.union1d(times, bps)
     is_output = np.isin(stops, times)
-    run = system.integrate_fixed(method, stops, is_output, x0, p, dt, progress=progress)
+    run = system.integrate_fixed(method, stops, is_output, x0, p, dt, keep=keep, progress=progress)
     k = run.n_written
     log = tuple((float(t), system.event_names[i]) for t, i in zip(run.event_times, run.event_indices))
     return RawRun(t=times[:k], x=run.out_x[:k], y=run.out_y[:k], success=run.status == 0,

@@ -10,6 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import cache, cached_property
 from pathlib import Path
@@ -21,7 +22,7 @@ from powerbond.expr import evaluate
 from powerbond.graph import BondGraph, Kind, Table, is_friction, resolve_parameters
 from powerbond.modelfile import SimulationSettings, load_graph
 
-from .result import Result
+from .result import Result, kept_outputs
 
 from .activity import ENERGY_PREFIX, PREFIX as ACTIVITY_PREFIX
 
@@ -273,8 +274,12 @@ class Model:
                  params: dict[str, float] | None = None, output_dt: float | None = None,
                  rtol: float | None = None, atol: float | None = None, backend: str = "auto",
                  inputs: dict[str, Table] | None = None, tables: dict[str, Table] | None = None,
-                 activity: str | None = None, progress=None) -> Result:
+                 activity: str | None = None, outputs: Sequence[str] | None = None, progress=None) -> Result:
         """Integrate from t = 0 to ``t_end``; raises :class:`SimulationError` (with ``partial``) on a blow-up.
+
+        ``outputs`` names the columns wanted besides the states (``["body.e", "damper.power"]``): the
+        run then computes and stores only the outputs these need, none for ``[]`` (a long run of a
+        large model: its rows cost memory in proportion to the outputs kept); default all.
 
         ``inputs`` replaces the data of the model's inputs (``{name: Table}``, e.g. from
         :func:`powerbond.modelfile.csv_input.read_column`) and ``tables`` that of its tables (same
@@ -289,9 +294,11 @@ class Model:
         system = self.compiled(backend=backend, activity=activity)
         x0 = self.initial_state(system.state_names, values)
         p = self.runtime_parameters(system, values, inputs, tables)
+        keep = None if outputs is None else kept_outputs(outputs, output_names=system.output_names,
+                                                          state_names=system.state_names)
         run = integrate(system, x0=x0, params=p, t_end=chosen.t_end, method=chosen.method, dt=chosen.dt,
-                        output_dt=chosen.output_dt, rtol=chosen.rtol, atol=chosen.atol, progress=progress)
-        result = self._result(system, run)
+                        output_dt=chosen.output_dt, rtol=chosen.rtol, atol=chosen.atol, keep=keep, progress=progress)
+        result = self._result(system, run, keep)
         if not run.success:
             states = dict(zip(system.state_names, map(float, run.fail_state))) if run.fail_state is not None else {}
             raise SimulationError(f"{self.name}: {run.message}", time=run.fail_time, states=states, partial=result)
@@ -334,7 +341,7 @@ class Model:
                                activity="bonds" if bonds else "elements")
         return rank(self, result)
 
-    def _result(self, system, run) -> Result:
+    def _result(self, system, run, keep=None) -> Result:
         storage = [f"{name}.{'p' if e.kind is Kind.I else 'q'}" for name, e in self.graph.elements.items() if e.kind.is_storage]
         one_ports = [name for name, e in self.graph.elements.items() if e.kind.is_one_port]
         signs = {name: self.graph.one_port_bond(name).sign_at(name) for name in one_ports}
@@ -348,10 +355,12 @@ class Model:
             if is_friction(element):
                 signals += [f"{name}.stuck", f"{name}.direction", f"{name}.hold"]
         return Result(t=np.asarray(run.t), states=np.asarray(run.x), outputs=np.asarray(run.y),
-                      state_names=tuple(system.state_names), output_names=tuple(system.output_names),
+                      state_names=tuple(system.state_names),
+                      output_names=tuple(system.output_names if keep is None else [system.output_names[i] for i in keep]),
                       storage_names=tuple(storage), element_names=tuple(one_ports), method=run.method,
                       power_sign=signs, bond_alias=aliases, n_bonds=len(self.graph.bonds),
-                      success=run.success, message=run.message, signal_names=tuple(signals), events=run.events)
+                      success=run.success, message=run.message, signal_names=tuple(signals), events=run.events,
+                      all_outputs=keep is None)
 
     def linearize(self, *, params: dict[str, float] | None = None, at: dict[str, float] | None = None, t: float = 0.0):
         """A, B, C, D by exact differentiation at the initial state (or the states given in ``at``).
