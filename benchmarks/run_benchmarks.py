@@ -512,7 +512,8 @@ def summary_rows(report: Report) -> list[list[str]]:
     for row in report.simulations:
         pb, hand = row.get("powerbond", {}), row.get("hand", {})
         value = (f"{s(pb['best_s'])} s vs hand C {s(hand['best_s'])} s = **{row['ratio']:.2f}×** "
-                 f"(compiled loop alone {pb['loop_best_s'] / hand['best_s']:.2f}×)"
+                 f"(the states alone, as the hand C: {pb['states_best_s'] / hand['best_s']:.2f}×; "
+                 f"compiled loop alone {pb['loop_best_s'] / hand['best_s']:.2f}×)"
                  if "ratio" in row else row.get("error", "?"))
         out.append([f"RK4 {cfg.t_end:g} s at dt = {cfg.dt:g} s, {row['label']}: powerbond / hand C", value,
                     f"< {TARGET_RATIO}×", verdict(row.get("ratio"), TARGET_RATIO),
@@ -553,12 +554,13 @@ def simulation_rows(report: Report) -> list[list[str]]:
     rows = []
     for row in report.simulations:
         if "ratio" not in row:
-            rows.append([row["label"], "–", "–", "–", "–", "–", "–", "–", row.get("error", "?"), "–", "–"])
+            rows.append([row["label"], "–", "–", "–", "–", "–", "–", "–", "–", row.get("error", "?"), "–", "–"])
             continue
         pb, hand = row["powerbond"], row["hand"]
         rows.append([row["label"], str(pb["n_states"]), str(pb["n_outputs"]), f"{pb['rows']:,}",
                      f"{s(pb['best_s'])} ({s(pb['median_s'])}, {len(pb['times_s'])})",
                      f"{s(pb['loop_best_s'])} ({pb['loop_best_s'] / hand['best_s']:.2f}×)",
+                     f"{s(pb['states_best_s'])} (**{pb['states_best_s'] / hand['best_s']:.2f}×**)",
                      f"{s(hand['best_s'])} ({s(hand['median_s'])}, {len(hand['times_s'])})", f"**{row['ratio']:.2f}×**",
                      f"{row['rel_diff_final']:.1e} / {row['rel_diff_trajectory']:.1e}",
                      f"{mb(pb['rss_kb'])} / {mb(hand['rss_kb'])}", f"{pb['output_mb']:.1f} / {hand['output_mb']:.1f}"])
@@ -608,10 +610,11 @@ def render(report: Report) -> str:
               "of the same equations in `benchmarks/hand_rk4.c`, built in the same run with the same compiler and "
               "flags, called once through ctypes, storing the states at the same interval (its time includes "
               "allocating that array). powerbond also computes and stores every output (efforts, flows, powers) "
-              "at each output time. *max rel diff*: max |x_powerbond − x_hand| / max |x_hand| at the final time / "
+              "at each output time; *states only*: `model.simulate(..., outputs=[])`, the states alone, the hand "
+              "C's work, and its ratio to the hand C. *max rel diff*: max |x_powerbond − x_hand| / max |x_hand| at the final time / "
               "over the whole stored trajectory.", "",
               md_table(["model", "states", "outputs", "rows", "powerbond simulate [s]", "integrate_fixed only [s]",
-                        "hand C [s]", "powerbond / hand C", "max rel diff final / trajectory",
+                        "states only [s]", "hand C [s]", "powerbond / hand C", "max rel diff final / trajectory",
                         "peak RSS powerbond / hand [MB]", "stored results powerbond / hand [MB]"],
                        simulation_rows(report)), ""]
     parts += ["## 3. BondGraphTools", "",

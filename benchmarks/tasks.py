@@ -123,7 +123,8 @@ def simulate(spec: dict, t_end: float, dt: float, output_dt: float, repeats: int
     """Time ``model.simulate(t_end, method="rk4", dt=dt, output_dt=output_dt)`` (see :func:`repeat`).
 
     Also times ``CompiledSystem.integrate_fixed`` alone on the same stops (the C loop plus the
-    allocation of its output arrays, without ``simulate``'s copies and bookkeeping).
+    allocation of its output arrays, without ``simulate``'s copies and bookkeeping), and
+    ``model.simulate(..., outputs=[])``: the states alone, the work the hand-written C does.
     """
     import numpy as np
 
@@ -140,6 +141,10 @@ def simulate(spec: dict, t_end: float, dt: float, output_dt: float, repeats: int
         return model.simulate(t_end, method="rk4", dt=dt, output_dt=output_dt)
 
     times, result = repeat(run, repeats, min_time_s)
+    states_times, states_only = repeat(lambda: model.simulate(t_end, method="rk4", dt=dt, output_dt=output_dt,
+                                                              outputs=[]), repeats, min_time_s)
+    if not np.array_equal(states_only.states, result.states):
+        raise RuntimeError("the run that kept no outputs stepped other states")
     order = [system.state_names.index(name) for name in reference_state_order(spec)]
     np.save(save, np.asarray(result.states)[:, order])
 
@@ -152,7 +157,7 @@ def simulate(spec: dict, t_end: float, dt: float, output_dt: float, repeats: int
     flags = np.isin(stops, sample)
     loop_times, _ = repeat(lambda: system.integrate_fixed("rk4", stops, flags, x0, p, dt), repeats, min_time_s)
     return {"times_s": times, "best_s": min(times), "median_s": statistics.median(times),
-            "loop_best_s": min(loop_times), "load_s": load_s, "rows": int(result.t.shape[0]),
+            "loop_best_s": min(loop_times), "states_best_s": min(states_times), "load_s": load_s, "rows": int(result.t.shape[0]),
             "n_states": system.n_states, "n_outputs": system.n_outputs,
             "output_mb": (result.states.nbytes + result.outputs.nbytes) / 2**20,
             "sympy_loaded": "sympy" in sys.modules}

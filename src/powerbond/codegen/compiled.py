@@ -479,8 +479,8 @@ class _CLibrary:
         n_log = ffi.new("int *")
         status = self._lib.pb_integrate(code, len(stops), self._d(stops), ffi.from_buffer("int[]", flags), dt,
                                         self._d(x), self._d(p), self._d(work), self._d(out_x), self._d(out_y),
-                                        *_keep_arguments(ffi, keep), fail_t, n_written, self._d(log_t), ffi.from_buffer("int[]", log_k),
-                                        len(log_t), n_log)
+                                        *_keep_arguments(ffi, keep), fail_t, n_written, self._d(log_t),
+                                        ffi.from_buffer("int[]", log_k), len(log_t), n_log)
         return status, n_written[0], fail_t[0], n_log[0]
 
 

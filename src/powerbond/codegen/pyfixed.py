@@ -390,9 +390,9 @@ def _fmax(a, b):
 
 
 def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x, out_y, keep, log_t, log_k):
-    """Same contract as ``pb_integrate`` (a row holds every output, or those ``keep`` lists): returns ``(status, n_written, fail_t, n_log)``; ``x_arr``
-    ends at the last good state, ``p_arr`` holds the discrete variables as the events left them and
-    the events are logged in ``log_t``/``log_k`` (up to their length; ``n_log`` counts them all)."""
+    """Same contract as ``pb_integrate`` (a row holds every output, or those ``keep`` lists): returns
+    ``(status, n_written, fail_t, n_log)``; ``x_arr`` ends at the last good state, ``p_arr`` holds
+    the discrete variables as the events left them and the events are logged in ``log_t``/``log_k`` (up to their length; ``n_log`` counts them all)."""
     x, p, work = x_arr.tolist(), p_arr.tolist(), work_arr.tolist()
     stops = stops.tolist()
     flags = flags.tolist()
