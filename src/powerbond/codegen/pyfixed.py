@@ -63,7 +63,7 @@ class Held:
         self.h, self.age, self.lu, self.piv = 0.0, 0, None, None
 
     def rescale(self, x) -> None:
-        """The scales after an accepted step (``pb_rescale``)."""
+        """The scales after an accepted ROS2 step (``pb_rescale``)."""
         self.scale = [_fmax(s, abs(v)) for s, v in zip(self.scale, x)]
 
 
@@ -319,7 +319,8 @@ class _Events:
             rc, xn = _step(mod, method, ta, tb, x, p, work, self.held)
             if not rc:
                 x[:] = xn
-                self.held.rescale(x)
+                if method == 2:
+                    self.held.rescale(x)
             return rc
         def step_from(a, t, xa):
             """x = one step from (a, xa) to t; returns (the event functions there, status)."""
@@ -379,7 +380,8 @@ class _Events:
                 if stalled > ZENO_LIMIT:
                     return ERR_ZENO
             g[:] = gb
-            self.held.rescale(x)
+            if method == 2:
+                self.held.rescale(x)
             a = t_hit
         self.held.forced = -1
         return 0

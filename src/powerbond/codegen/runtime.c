@@ -367,9 +367,15 @@ static void pb_scratch_start(double *s, const double *x) {
     for (int i = 0; i < PB_NX; ++i) s[PB_SCRATCH_SCALE + i] = fabs(x[i]);
 }
 /* the scales after an accepted step (pb_advance): held over a step's trials, so that the trial steps
- * of an event's location and the step to the crossing split alike */
-static void pb_rescale(double *s, const double *x) {
-    for (int i = 0; i < PB_NX; ++i) s[PB_SCRATCH_SCALE + i] = fmax(s[PB_SCRATCH_SCALE + i], fabs(x[i]));
+ * of an event's location and the step to the crossing split alike; ROS2's alone (the only method
+ * that reads them), and without fmax, a libm call per state unless gcc may assume no NaN */
+static void pb_rescale(int method, double *s, const double *x) {
+    if (method != 2) return;
+    double *scale = s + PB_SCRATCH_SCALE;
+    for (int i = 0; i < PB_NX; ++i) {
+        double a = fabs(x[i]);
+        if (a > scale[i]) scale[i] = a;
+    }
 }
 /* W = I - c J over the leading PB_NXF block (the quadratures' rows and columns dropped), J the
  * PB_NX x PB_NX Jacobian in A, compacted in place; then its LU (euler-si: c = h; ros2: gamma h). */
@@ -635,7 +641,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
                       double *g, pb_log *log) {
     if (PB_NEVENT == 0) {
         int rc = pb_step(method, ta, tb, x, p, work, s, piv);
-        if (!rc) pb_rescale(s, x);
+        if (!rc) pb_rescale(method, s, x);
         return rc;
     }
     double xa[PB_NXA], xt[PB_NXA], gb[2 * PB_NEA], gt[2 * PB_NEA];
@@ -688,7 +694,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             if (stalled > PB_ZENO_LIMIT) return PB_ERR_ZENO;
         }
         for (int k = 0; k < 2 * PB_NEA; ++k) g[k] = gb[k];
-        pb_rescale(s, x);
+        pb_rescale(method, s, x);
         a = t_hit;
     }
     s[PB_SCRATCH_SPLIT] = -1.0;
