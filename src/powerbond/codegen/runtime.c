@@ -485,7 +485,8 @@ static int pb_ros2_once(double ta, double tb, double *x, const double *p, double
 
 /* One step of length h from ta to tb; x is overwritten only on success. s: PB_SCRATCH_SIZE doubles.
  * The last PB_NX - PB_NXF states are quadratures nothing reads (activities): the RK4 stages skip them. */
-static int pb_step(int method, double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
+static int pb_step(int method, double ta, double tb, double *restrict x, const double *p, double *work, double *restrict s,
+                   int *piv) {
     double h = tb - ta;
     double lo = nextafter(ta, HUGE_VAL), hi = nextafter(tb, -HUGE_VAL);
     if (lo > hi) lo = hi = 0.5 * (ta + tb);
