@@ -80,6 +80,18 @@ class Result:
         self._output_index = {name: i for i, name in enumerate(self.output_names)}
 
     def __getitem__(self, name: str) -> np.ndarray:
+        values = self._find(name)
+        if values is None:
+            kept = "" if self.all_outputs else "; this run kept only the outputs asked for"
+            raise KeyError(f"no signal '{name}' (signals: {', '.join(self.columns()[:20])}, …{kept})")
+        return values
+
+    def has(self, name: str) -> bool:
+        """Whether this result gives column ``name`` (a run that kept some outputs only lacks the others)."""
+        return self._find(name) is not None
+
+    def _find(self, name: str) -> np.ndarray | None:
+        """Column ``name``'s values, None where this result has no such column."""
         if name == "t":
             return self.t
         if name in self._state_index:
@@ -87,30 +99,19 @@ class Result:
         if name in self._output_index:
             return self.outputs[:, self._output_index[name]]
         stem, _, variable = name.rpartition(".")
+        product = None
         if variable == "power" and stem in self.power_sign:
-            return self.power_sign[stem] * self[f"{stem}.e"] * self[f"{stem}.f"]
-        if stem.startswith("bond") and stem[4:].isdigit() and variable in ("e", "f", "power"):
+            product, sign = (f"{stem}.e", f"{stem}.f"), self.power_sign[stem]
+        elif stem.startswith("bond") and stem[4:].isdigit() and variable in ("e", "f", "power"):
             number = int(stem[4:])
             if number in self.bond_alias and variable != "power":
-                return self[f"{self.bond_alias[number]}.{variable}"]
+                return self._find(f"{self.bond_alias[number]}.{variable}")
             if variable == "power" and 1 <= number <= self.n_bonds:
-                return self[f"{stem}.e"] * self[f"{stem}.f"]
-        kept = "" if self.all_outputs else "; this run kept only the outputs asked for"
-        raise KeyError(f"no signal '{name}' (signals: {', '.join(self.columns()[:20])}, …{kept})")
-
-    def has(self, name: str) -> bool:
-        """Whether this result gives column ``name`` (a run that kept some outputs only lacks the others)."""
-        if name == "t" or name in self._state_index or name in self._output_index:
-            return True
-        stem, _, variable = name.rpartition(".")
-        if variable == "power" and stem in self.power_sign:
-            return self.has(f"{stem}.e") and self.has(f"{stem}.f")
-        if stem.startswith("bond") and stem[4:].isdigit() and variable in ("e", "f", "power"):
-            number = int(stem[4:])
-            if number in self.bond_alias and variable != "power":
-                return self.has(f"{self.bond_alias[number]}.{variable}")
-            return variable == "power" and 1 <= number <= self.n_bonds and self.has(f"{stem}.e") and self.has(f"{stem}.f")
-        return False
+                product, sign = (f"{stem}.e", f"{stem}.f"), 1
+        if product is None:
+            return None
+        effort, flow = (self._find(part) for part in product)
+        return None if effort is None or flow is None else sign * effort * flow
 
     def columns(self, *, bonds: bool = False) -> list[str]:
         names = ["t", *self.storage_names, *self.signal_names]
