@@ -32,7 +32,9 @@ def test_at_98_percent_the_outputs_agree_and_no_shift_moves(experiment):
     assert chosen.shift_change is None
     for agreement in chosen.agreements:
         assert agreement.nrmse < 0.01 and agreement.r2 > 0.99, agreement
-    assert operations(chosen.model) < 0.7 * operations(experiment.complete)
+    # the removed fuel-rail parts' equations go: 918 -> 759 operations open loop (docs/reduction.md;
+    # -36 % before the frictions' holds stopped inlining the rest of the car, which counted it twice)
+    assert operations(chosen.model) < 0.9 * operations(experiment.complete)
 
 
 def test_the_reduction_keeps_by_itself_what_breaks_the_equations_or_the_run(experiment):

@@ -26,7 +26,7 @@ from importlib import resources
 
 from powerbond.codegen.c_printer import CPrinter
 from powerbond.codegen.layout import BlockLayout, Layout, block_by_step, build_layout, dimensions
-from powerbond.equations.program import Assign, Program
+from powerbond.equations.program import Assign, JacobianStep, Program
 
 SIGNATURE = "double t, const double *x, const double *p, double *{out}, double *work"
 APPLY_SIGNATURE = "int k, double t, double *x, double *p, double *work"
@@ -129,9 +129,31 @@ class CSourceWriter:
         nx = len(prog.states)
         body = [f"    memset(J, 0, sizeof(double) * {nx * nx if nx else 1});"] if nx else []
         body += list(steps)
-        body += [f"    const double {self.layout.names[a.target]} = {self.printer.expr(a.expr)};" for a in prog.jacobian_steps]
+        for step in prog.jacobian_steps:
+            body += self._jacobian_step(step)
         body += [f"    J[{i * nx + j}] += {self.printer.expr(e)};" for i, j, e in lay.jacobian_entries]
         return self._function("pb_jacobian_impl", "J", body)
+
+    def _jacobian_step(self, step: JacobianStep) -> list[str]:
+        """An assignment, or a block's slopes: the LU of its ∂r/∂u (regularised as pb_newton_linear's)
+        and one solve per state it reads (BlockSensitivity)."""
+        names, pr = self.layout.names, self.printer
+        if isinstance(step, Assign):
+            return [f"    const double {names[step.target]} = {pr.expr(step.expr)};"]
+        m = len(step.matrix)
+        lines = [f"    /* the slopes of implicit block {_comment(step.label)} */",
+                 f"    double {', '.join(names[s] for column in step.targets for s in column)};",
+                 "    {",
+                 f"        double A[{m * m}] = {{{', '.join(pr.expr(e) for row in step.matrix for e in row)}}};",
+                 f"        int piv[{m}];",
+                 "        double scale = 0.0;",
+                 f"        for (int i = 0; i < {m * m}; ++i) if (fabs(A[i]) > scale) scale = fabs(A[i]);",
+                 f"        pb_lu({m}, A, piv, 1e-13 * (scale > 0.0 ? scale : 1.0));"]
+        for slopes, targets in zip(step.slopes, step.targets):
+            lines += [f"        {{ double b[{m}] = {{{', '.join(pr.expr(e) for e in slopes)}}}; pb_lu_solve({m}, A, piv, b); "
+                      + " ".join(f"{names[s]} = -b[{a}];" for a, s in enumerate(targets)) + " }"]
+        lines.append("    }")
+        return lines
 
     def _events(self, per_step: list[list[str]]) -> str:
         """Conditions and guards of the events, computing only the steps they need."""

@@ -39,7 +39,7 @@ from powerbond.codegen.cache import (DamagedEntry, description_digest, mismatch,
 from powerbond.codegen.compiled import FORMAT_VERSION, CompiledSystem, load_system
 from powerbond.errors import ModelError, PowerbondWarning, Problem
 
-CFLAGS = ("-O2", "-fPIC", "-shared", "-std=c99")
+CFLAGS = ("-O2", "-fno-math-errno", "-fPIC", "-shared", "-std=c99")
 LIBS = ("-lm",)
 BACKENDS = ("auto", "c", "python")
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import sympy
 
 from powerbond.codegen.printing import as_sympy
-from powerbond.equations.program import Assign, ImplicitBlock, Program
+from powerbond.equations.program import Assign, ImplicitBlock, JacobianStep, Program
 
 
 @dataclass(frozen=True)
@@ -91,8 +91,9 @@ def build_layout(program: Program) -> Layout:
             offset += m
         else:
             raise TypeError(f"unknown program step {step!r}")
-    for a in program.jacobian_steps:
-        target(a.target)
+    for step in program.jacobian_steps:
+        for symbol in jacobian_targets(step):
+            target(symbol)
     entries = None
     if program.jacobian is not None:
         entries = tuple((int(i), int(j), e) for i, j, e in program.jacobian)
@@ -101,6 +102,13 @@ def build_layout(program: Program) -> Layout:
                 raise ValueError(f"jacobian entry ({i}, {j}) outside the {n} x {n} matrix")
     block_max = max((b.size for b in blocks), default=1)
     return Layout(names, tuple(blocks), offset, block_max, entries)
+
+
+def jacobian_targets(step: JacobianStep) -> tuple[sympy.Symbol, ...]:
+    """The symbols a Jacobian step defines: an assignment's target, a block sensitivity's slopes."""
+    if isinstance(step, Assign):
+        return (step.target,)
+    return tuple(symbol for column in step.targets for symbol in column)
 
 
 def _define(names: dict, sym, name: str) -> None:

@@ -126,6 +126,15 @@ def _lu(A, reg):
     return piv
 
 
+def _lu_scaled(A):
+    """``_lu`` with the pivots regularised to 1e-13 of the largest entry (pb_newton_linear's; a block's slopes)."""
+    scale = 0.0
+    for row in A:
+        for v in row:
+            scale = abs(v) if abs(v) > scale else scale
+    return _lu(A, 1e-13 * (scale if scale > 0.0 else 1.0))
+
+
 def _lu_solve(LU, piv, b):
     """Solve (LU) z = b in place, as ``pb_lu_solve``: every row swap first (the factors' rows were
     swapped whole), then forward and back substitution."""
@@ -287,7 +296,7 @@ def _newton_damped(f, ctx, u):
 
 NAMESPACE = {"math": math, "nan": NAN, "inf": INF, "_sign": _sign, "_mod": _mod, "_pow": _pow, "_fmin": _fmin,
              "_fmax": _fmax, "_sum": _sum, "_product": _product, "_floor": _floor, "_ceil": _ceil, "_heaviside": _heaviside, "_xor": _xor,
-             "_newton": _newton, "_newton_linear": _newton_linear, "pb_lookup1": pb_lookup1, "pb_slope1": pb_slope1, "pb_lookup2": pb_lookup2,
+             "_newton": _newton, "_newton_linear": _newton_linear, "_lu_scaled": _lu_scaled, "_lu_solve": _lu_solve, "pb_lookup1": pb_lookup1, "pb_slope1": pb_slope1, "pb_lookup2": pb_lookup2,
              "pb_lookup2_du": pb_lookup2_du, "pb_lookup2_dw": pb_lookup2_dw, "pb_lookup2_duw": pb_lookup2_duw}
 
 

@@ -16,7 +16,7 @@ from sympy.printing.pycode import PythonCodePrinter
 from powerbond.codegen.c_printer import MAX_MUL_POWER, power_text
 from powerbond.codegen.printing import MappedNames, as_sympy
 from powerbond.codegen.layout import BlockLayout, block_by_step, build_layout, dimensions
-from powerbond.equations.program import Assign, Program
+from powerbond.equations.program import Assign, JacobianStep, Program
 
 
 def py_float(value: float) -> str:
@@ -169,7 +169,7 @@ def python_source(program: Program) -> str:
         out += ["jacobian = None", ""]
     else:
         nx = len(program.states)
-        body = steps + [f"    {names[a.target]} = {pr.expr(a.expr)}" for a in program.jacobian_steps]
+        body = steps + [line for step in program.jacobian_steps for line in _jacobian_step(step, pr, names)]
         body += [f"    J[{i * nx + j}] += {pr.expr(e)}" for i, j, e in lay.jacobian_entries]
         out += _function("jacobian", "J", body)
     out += ["def breakpoints(p, out):"]
@@ -250,6 +250,18 @@ def _event_apply(program: Program, pr: PyPrinter, names: dict, steps: list[str])
     apply += ["    return status", ""]
     fail += ["    return 0", ""]
     return apply + fail
+
+
+def _jacobian_step(step: JacobianStep, pr: PyPrinter, names: dict) -> list[str]:
+    """As ``CSourceWriter._jacobian_step``: an assignment, or a block's slopes on the LU of its ∂r/∂u."""
+    if isinstance(step, Assign):
+        return [f"    {names[step.target]} = {pr.expr(step.expr)}"]
+    rows = ", ".join("[" + ", ".join(pr.expr(e) for e in row) + "]" for row in step.matrix)
+    lines = [f"    A = [{rows}]", "    piv = _lu_scaled(A)"]
+    for slopes, targets in zip(step.slopes, step.targets):
+        lines.append(f"    b = _lu_solve(A, piv, [{', '.join(pr.expr(e) for e in slopes)}])")
+        lines += [f"    {names[s]} = -b[{a}]" for a, s in enumerate(targets)]
+    return lines
 
 
 def _function(name: str, out: str, body: list[str]) -> list[str]:

@@ -276,7 +276,11 @@ class CausalForm:
         else:
             forward, backward = None, -capacity
             slipping = backward
-        self._assign(e, sympy.Piecewise((hold, stuck > sympy.Rational(1, 2)), (slipping, True)), name)
+        # the slipping effort its own assignment: it does not depend on the holds, so the hold block
+        # reads it once instead of inlining it in every residual (friction.py)
+        sliding = sympy.Symbol(f"{name}.slipping", real=True)
+        self._assign(sliding, slipping, name)
+        self._assign(e, sympy.Piecewise((hold, stuck > sympy.Rational(1, 2)), (sliding, True)), name)
         self.friction[name] = Friction(name, e, s * f, forward, backward, hold, stuck, direction)
 
     def _no_own_variables(self, name: str, law: str, instead: str) -> dict:

@@ -38,7 +38,7 @@ from powerbond.errors import ModelError, Problem
 
 from .derive import CausalForm, Node
 from .jacobian import partial
-from .program import AFTER_EVENT, FROM_ZERO, SETTLED, SLIP_ZERO, EventCode, Step
+from .program import AFTER_EVENT, FROM_ZERO, SETTLED, SLIP_ZERO, Assign, EventCode, Step
 from .dependent import resolve
 
 HALF = sympy.Rational(1, 2)
@@ -54,26 +54,38 @@ def hold_nodes(form: CausalForm, steps: list[Step]) -> list[Node]:
     rates = {s.symbol: s.received for s in form.storage.values() if s.integral}
     rates.update({form.signals[name]: rate for name, rate in form.signal_rates.items()})
     slips = resolve(steps, [f.flow for f in form.friction.values()])
-    moving = {state for f in form.friction.values() for state in f.flow.xreplace(slips).free_symbols if state in rates}
-    resolved = resolve(steps, [f.flow for f in form.friction.values()] + [rates[state] for state in moving])
     holds = {f.hold for f in form.friction.values()}
+    efforts = {f.effort for f in form.friction.values()}
+    coupled = _coupled(steps, holds | efforts | {f.stuck for f in form.friction.values()})
     nodes = []
     for friction in form.friction.values():
         element = form.graph.elements[friction.name]
-        slip = friction.flow.xreplace(resolved)
-        if slip.free_symbols & (holds | {f.effort for f in form.friction.values()}):
+        slip = friction.flow.xreplace(slips)
+        if slip.free_symbols & (holds | efforts):
             raise ModelError(Problem("the slip of this friction element depends on friction efforts without an "
                                      "inertia in between; put an inertia on each side", f"element '{friction.name}'",
                                      element.line))
         stuck_here = {friction.stuck: sympy.Integer(1)}
         rate = partial(slip, form.time)
         for state in sorted(slip.free_symbols & rates.keys(), key=str):
-            rate += partial(slip, state) * rates[state].xreplace(resolved).xreplace(stuck_here)
+            rate += partial(slip, state) * rates[state].xreplace(coupled).xreplace(stuck_here)
         if friction.hold not in rate.free_symbols:
             raise ModelError(Problem("no effort of this friction element can hold it stuck (its slip does not "
                                      "depend on an inertia it drives)", f"element '{friction.name}'", element.line))
         nodes.append(Node(friction.hold, rate, friction.name, implicit=True))
     return nodes
+
+
+def _coupled(steps: list[Step], seeds: set[sympy.Symbol]) -> dict[sympy.Symbol, sympy.Expr]:
+    """The assignments of ``steps`` (in program order) that reach ``seeds`` (the holds, the stuck flags
+    and the friction efforts), each resolved down to the seeds and to assignments that do not reach
+    them. A hold's rate inlines only these: what the holds cannot change (an engine's torque, a
+    road load) stays one assignment before the block, computed once, not in every residual."""
+    coupled: dict[sympy.Symbol, sympy.Expr] = {}
+    for step in steps:
+        if isinstance(step, Assign) and step.expr.free_symbols & (seeds | coupled.keys()):
+            coupled[step.target] = step.expr.xreplace(coupled)
+    return coupled
 
 
 def friction_events(form: CausalForm) -> list[EventCode]:

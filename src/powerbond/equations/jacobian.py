@@ -2,14 +2,15 @@
 
 For each step ``v = g(w_1, …)``: dv/dx_j = Σ_k ∂g/∂w_k · dw_k/dx_j, kept sparse (only the states a
 variable depends on). Each non-trivial derivative becomes a step of its own, so the Jacobian is
-straight-line code as well. Programs with implicit blocks get ``None`` (finite differences).
+straight-line code as well. An implicit block r(u, x) = 0 gives du/dx = −(∂r/∂u)⁻¹ ∂r/∂x at its
+solution (the implicit function theorem), solved at run time on the LU of its own Jacobian.
 """
 
 from __future__ import annotations
 
 import sympy
 
-from .program import Assign, Step
+from .program import Assign, BlockSensitivity, ImplicitBlock, JacobianStep, Step
 
 
 def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
@@ -45,11 +46,12 @@ def partial(expr: sympy.Expr, symbol: sympy.Symbol) -> sympy.Expr:
 
 
 def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: list[sympy.Symbol]
-                     ) -> tuple[list[Assign], list[tuple[int, int, sympy.Expr]]] | None:
-    if any(not isinstance(step, Assign) for step in steps):
-        return None
+                     ) -> tuple[list[JacobianStep], list[tuple[int, int, sympy.Expr]]]:
+    """The Jacobian steps and entries ``(i, j, d(dx_i/dt)/dx_j)`` of the ordered ``steps``. An implicit
+    block's unknowns get their slopes from the implicit function theorem (:class:`BlockSensitivity`):
+    its residuals, the inner assignments substituted, differentiated at fixed unknowns."""
     gradient: dict[sympy.Symbol, dict[int, sympy.Expr]] = {state: {j: sympy.Integer(1)} for j, state in enumerate(states)}
-    extra: list[Assign] = []
+    extra: list[JacobianStep] = []
     counter = 0
 
     def differentiate(expr: sympy.Expr) -> dict[int, sympy.Expr]:
@@ -65,7 +67,15 @@ def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: l
                 total[j] = total.get(j, sympy.Integer(0)) + slope * d
         return {j: d for j, d in total.items() if d != 0}
 
+    def fresh() -> sympy.Symbol:
+        nonlocal counter
+        counter += 1
+        return sympy.Symbol(f"d{counter - 1}", real=True)
+
     for step in steps:
+        if isinstance(step, ImplicitBlock):
+            _block_slopes(step, differentiate, fresh, gradient, extra)
+            continue
         derivative = differentiate(step.expr)
         if not derivative:
             continue
@@ -74,8 +84,7 @@ def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: l
             if d.is_Number or d.is_Symbol:
                 named[j] = d
             else:
-                symbol = sympy.Symbol(f"d{counter}", real=True)
-                counter += 1
+                symbol = fresh()
                 extra.append(Assign(symbol, d))
                 named[j] = symbol
         gradient[step.target] = named
@@ -84,3 +93,23 @@ def forward_jacobian(steps: list[Step], derivatives: list[sympy.Expr], states: l
         for j, d in sorted(differentiate(expr).items()):
             entries.append((i, j, d))
     return extra, entries
+
+
+def _block_slopes(block: ImplicitBlock, differentiate, fresh, gradient: dict, extra: list) -> None:
+    """du/dx for ``block``'s unknowns (into ``gradient``) by one :class:`BlockSensitivity` (into ``extra``)."""
+    resolved: dict[sympy.Symbol, sympy.Expr] = {}
+    for step in block.inner:
+        resolved[step.target] = step.expr.xreplace(resolved)
+    slopes: dict[int, list[sympy.Expr]] = {}
+    m = len(block.unknowns)
+    for b, residual in enumerate(block.residuals):
+        for j, d in differentiate(residual.xreplace(resolved)).items():   # the unknowns have no gradient yet
+            slopes.setdefault(j, [sympy.Integer(0)] * m)[b] = d
+    if not slopes:
+        return
+    columns = sorted(slopes)
+    targets = tuple(tuple(fresh() for _ in block.unknowns) for _ in columns)
+    extra.append(BlockSensitivity(matrix=block.jacobian, slopes=tuple(tuple(slopes[j]) for j in columns),
+                                  targets=targets, label=block.label))
+    for a, unknown in enumerate(block.unknowns):
+        gradient[unknown] = {j: targets[k][a] for k, j in enumerate(columns)}

@@ -9,8 +9,9 @@ A :class:`Program` computes, from time ``t``, the state vector ``x`` and the par
 
 Every expression uses only: the time symbol, state symbols, parameter symbols and the targets of
 earlier steps. ``jacobian`` (when given) holds exact entries d(dx_i/dt)/dx_j computed after
-``jacobian_steps``, for the rows of the states before the quadratures (no method reads a
-quadrature's row); when it is ``None`` the code generator differentiates numerically.
+``jacobian_steps`` (assignments, and :class:`BlockSensitivity` solves for the implicit blocks'
+unknowns), for the rows of the states before the quadratures (no method reads a quadrature's
+row); when it is ``None`` (a program built by hand) the code generator differentiates numerically.
 ``breakpoints`` are expressions of the parameters only: times at which the right-hand side is
 discontinuous (``t <= l/v`` gives ``l/v``); solvers stop and restart exactly there.
 ``events`` are zero crossings located by the solvers, each followed by assignments to states or
@@ -63,6 +64,23 @@ class ImplicitBlock:
 Step = Union[Assign, ImplicitBlock]
 
 
+@dataclass(frozen=True)
+class BlockSensitivity:
+    """The slopes of an implicit block's unknowns u with respect to the states, by the implicit function
+    theorem: r(u, x) = 0 gives ``matrix`` · D = −R, where ``matrix`` is the block's ∂r/∂u at its solution
+    and ``slopes[k][b]`` = ∂r_b/∂x_j for the k-th state j the block reads (u held; R's column k);
+    D's column k, du_a/dx_j, goes to ``targets[k][a]``. A Jacobian step (``Program.jacobian_steps``),
+    solved at run time on the LU of ``matrix``."""
+
+    matrix: tuple[tuple[sympy.Expr, ...], ...]
+    slopes: tuple[tuple[sympy.Expr, ...], ...]
+    targets: tuple[tuple[sympy.Symbol, ...], ...]
+    label: str = ""
+
+
+JacobianStep = Union[Assign, BlockSensitivity]
+
+
 #: Event directions of a friction element's mode changes (docs/conventions.md §6): its lock rises
 #: from exactly zero too (a slip leaving rest); its unlock as well, and it also fires at once wherever
 #: another firing leaves its guard holding and its condition above zero (a capacity dropped by an event);
@@ -99,7 +117,7 @@ class Program:
     derivatives: tuple[sympy.Expr, ...]
     outputs: tuple[sympy.Expr, ...]
     breakpoints: tuple[sympy.Expr, ...] = ()
-    jacobian_steps: tuple[Assign, ...] = ()
+    jacobian_steps: tuple[JacobianStep, ...] = ()
     jacobian: tuple[tuple[int, int, sympy.Expr], ...] | None = None
     state_names: tuple[str, ...] = field(default=())
     output_names: tuple[str, ...] = field(default=())
