@@ -36,3 +36,26 @@ def test_energy_ledger_closes_over_a_tip_in_and_tip_out():
     torque = np.asarray(result["half_shaft_torque"])
     assert torque[(t > 10) & (t < 11.5)].max() > 2 * torque[np.searchsorted(t, 9.9)]   # the tip-in loads the shafts
     assert abs(ledger(model, result).closure) < 1e-3
+
+
+@pytest.mark.parametrize("speed, gear", [(14.0, 3), (25.0, 4)])
+def test_the_engine_block_mounts_carry_the_whole_units_reaction_at_a_cruise(speed, gear):
+    """Seed 003 eq. (9): the engine's torque reacts on the block the gear set's case reactions act on.
+    At a steady cruise the engine and gearbox as one free body: its mounts carry the torque it drives
+    out through the final drive's pinion (the drag there plus the shafts' torque over R_FD) and the
+    reactions the model takes to ground instead of the case (the gearbox's input and output drags).
+    Without the engine's reaction the mounts would carry the gear set's alone (about 0 in 3rd)."""
+    t = np.array([0, 2, 30, 90])
+    v = np.array([0, 0, speed, speed])
+    grid = np.arange(0, 90.001, 0.1)
+    model, result, _ = simulate_vehicle("sedan-planetary", Cycle("cruise", grid, np.interp(grid, t, v)),
+                                        energy=False, output_dt=0.05)
+    time = np.asarray(result.t)
+    last = time > 80
+    assert np.all(np.asarray(result["gear"])[last] == gear)
+    out = (np.asarray(result["final_drive.drag.e"]) + np.asarray(result["half_shaft_torque"])
+           / model.parameter_values()["final_drive.R_FD"])
+    grounded = np.asarray(result["gearbox.drag.e"]) + np.asarray(result["gearbox.output_drag.e"])
+    mounts = np.asarray(result["gearbox.mount.e"]) + np.asarray(result["gearbox.mount_damping.e"])
+    assert out[last].mean() > 10
+    assert abs((mounts + out + grounded)[last].mean()) < 0.01 * out[last].mean()

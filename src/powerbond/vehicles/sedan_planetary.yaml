@@ -11,8 +11,9 @@
 #                or less and the semi-implicit or mixed Euler (docs/sedan-planetary.md).
 #   converter    parts/torque_converter_dynamic.yaml (the fluid inertia; the same lock-up signal)
 #   gearbox      parts/gearbox_planetary.yaml (two planetary sets, five stick-slip clutches and bands,
-#                the engine block on its mounts; gearbox.yaml's shift schedule); its block_torque stays
-#                0: the engine part has no crank-torque signal
+#                the engine block on its mounts; gearbox.yaml's shift schedule); its block_torque is the
+#                engine's reaction, -(combustion - crank friction) of engine.core (seed eq. (9)'s -tau_e):
+#                at a cruise the mounts carry the whole unit's output torque
 #   final_drive  parts/final_drive_backlash.yaml (one free play of 2 alpha_b = 0.03 rad with the half shafts'
 #                compliance, at the carrier: the seed's single backlash element)
 #   tyres        parts/tyre_lugre.yaml (lumped LuGre)
@@ -35,7 +36,8 @@ submodels:
                  signals: {theta_ref: etc.theta_open*driver.throttle}}
   engine:       {signals: {throttle: etc.throttle}}
   converter:    {file: parts/torque_converter_dynamic.yaml}
-  gearbox:      {file: parts/gearbox_planetary.yaml}
+  gearbox:      {file: parts/gearbox_planetary.yaml,
+                 signals: {block_torque: "-(engine.core.combustion.e - engine.core.friction.e)"}}
   final_drive:  {file: parts/final_drive_backlash.yaml}
   tyre_left:    {file: parts/tyre_lugre.yaml}
   tyre_right:   {file: parts/tyre_lugre.yaml}
