@@ -68,3 +68,15 @@ def test_the_command_line_writes_only_the_columns_named(tmp_path):
     np.testing.assert_allclose(frame["damper_f.power"], C_F * velocity ** 2, rtol=1e-8, atol=1e-9)
     bad = CliRunner().invoke(main, ["simulate", str(HALF_CAR), "--columns", "nothing.e", "--out", str(out)])
     assert bad.exit_code == 2 and "column 'nothing.e': no such column" in bad.output, bad.output
+
+
+def test_bond_columns_are_kept_through_the_element_they_name():
+    """bondN.e/f of a bond at a one-port are that element's NAME.e/f, bondN.power their product
+    (Result's own resolution): a run asked for them keeps those outputs and gives the full run's values."""
+    model = powerbond.load(str(HALF_CAR))
+    full = model.simulate(0.5, method="rk4", dt=1e-3, output_dt=0.01)
+    names = ["bond1.e", "bond1.power", "bond2.f", "bond2.power"]
+    kept = model.simulate(0.5, method="rk4", dt=1e-3, output_dt=0.01, outputs=names)
+    assert len(kept.output_names) < 6
+    for name in names:
+        np.testing.assert_array_equal(kept[name], full[name])

@@ -22,7 +22,7 @@ from powerbond.expr import evaluate
 from powerbond.graph import BondGraph, Kind, Table, is_friction, resolve_parameters
 from powerbond.modelfile import SimulationSettings, load_graph
 
-from .result import Result, kept_outputs
+from .result import Result
 
 from .activity import ENERGY_PREFIX, PREFIX as ACTIVITY_PREFIX
 
@@ -294,8 +294,7 @@ class Model:
         system = self.compiled(backend=backend, activity=activity)
         x0 = self.initial_state(system.state_names, values)
         p = self.runtime_parameters(system, values, inputs, tables)
-        keep = None if outputs is None else kept_outputs(outputs, output_names=system.output_names,
-                                                          state_names=system.state_names)
+        keep = None if outputs is None else self._result(system, None).kept_outputs(outputs)
         run = integrate(system, x0=x0, params=p, t_end=chosen.t_end, method=chosen.method, dt=chosen.dt,
                         output_dt=chosen.output_dt, rtol=chosen.rtol, atol=chosen.atol, keep=keep, progress=progress)
         result = self._result(system, run, keep)
@@ -342,6 +341,8 @@ class Model:
         return rank(self, result)
 
     def _result(self, system, run, keep=None) -> Result:
+        """The result of ``run`` (rows of the outputs ``keep`` lists, default all); for ``run`` None
+        one with no rows and every output, whose columns are what a run can give."""
         storage = [f"{name}.{'p' if e.kind is Kind.I else 'q'}" for name, e in self.graph.elements.items() if e.kind.is_storage]
         one_ports = [name for name, e in self.graph.elements.items() if e.kind.is_one_port]
         signs = {name: self.graph.one_port_bond(name).sign_at(name) for name in one_ports}
@@ -354,6 +355,11 @@ class Model:
         for name, element in self.graph.elements.items():
             if is_friction(element):
                 signals += [f"{name}.stuck", f"{name}.direction", f"{name}.hold"]
+        if run is None:
+            from .integrate import RawRun
+
+            run = RawRun(t=np.empty(0), x=np.empty((0, system.n_states)), y=np.empty((0, system.n_outputs)),
+                         success=True, message="", fail_time=None, fail_state=None, method="")
         return Result(t=np.asarray(run.t), states=np.asarray(run.x), outputs=np.asarray(run.y),
                       state_names=tuple(system.state_names),
                       output_names=tuple(system.output_names if keep is None else [system.output_names[i] for i in keep]),

@@ -7,7 +7,7 @@ variables and friction elements' ``stuck``/``hold``; for every one-port element
 power shows negative power, so the one-port powers sum to zero at every sample); optionally every
 bond's ``bondN.e``, ``bondN.f`` and ``bondN.power`` (tail → head). A run asked for some columns
 only (``Model.simulate(outputs=...)``) keeps the states and the outputs those columns need
-(:func:`kept_outputs`); its :meth:`Result.columns` are the ones it can give.
+(:meth:`Result.kept_outputs`); its :meth:`Result.columns` are the ones it can give.
 """
 
 from __future__ import annotations
@@ -16,37 +16,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-
-
-def kept_outputs(wanted, *, output_names, state_names) -> list[int]:
-    """The indices into ``output_names`` that the columns ``wanted`` need, in ``output_names``' order:
-    an output itself, ``NAME.power`` its ``NAME.e`` and ``NAME.f``, a state (``t`` too) none.
-    :class:`~powerbond.errors.ModelError` naming the columns that are none of these."""
-    index = {name: i for i, name in enumerate(output_names)}
-    known = set(state_names) | {"t"}
-    kept, unknown = set(), []
-    for name in wanted:
-        stem, _, variable = name.rpartition(".")
-        if name in index:
-            kept.add(index[name])
-        elif variable == "power" and f"{stem}.e" in index and f"{stem}.f" in index:
-            kept.update((index[f"{stem}.e"], index[f"{stem}.f"]))
-        elif name not in known:
-            unknown.append(name)
-    if unknown:
-        import difflib
-
-        from powerbond.errors import ModelError, Problem
-
-        def hint(name: str) -> str:
-            powers = [f"{output[:-2]}.power" for output in index if output.endswith(".e")]
-            close = difflib.get_close_matches(name, [*index, *powers, *known], n=1)
-            return f" (did you mean '{close[0]}'?)" if close else ""
-
-        raise ModelError([Problem("no such column: the columns are the states, the signals and NAME.e, NAME.f, "
-                                  f"NAME.power of the one-port elements{hint(name)}", where=f"column '{name}'")
-                          for name in unknown])
-    return sorted(kept)
 
 
 @dataclass
@@ -90,28 +59,73 @@ class Result:
         """Whether this result gives column ``name`` (a run that kept some outputs only lacks the others)."""
         return self._find(name) is not None
 
-    def _find(self, name: str) -> np.ndarray | None:
-        """Column ``name``'s values, None where this result has no such column."""
-        if name == "t":
-            return self.t
-        if name in self._state_index:
-            return self.states[:, self._state_index[name]]
-        if name in self._output_index:
-            return self.outputs[:, self._output_index[name]]
+    def _resolve(self, name: str):
+        """How column ``name`` is read: the name of a stored column (``t``, a state, an output), or
+        ``(sign, effort, flow)`` for a power; None where this result has no such column."""
+        if name == "t" or name in self._state_index or name in self._output_index:
+            return name
         stem, _, variable = name.rpartition(".")
-        product = None
         if variable == "power" and stem in self.power_sign:
-            product, sign = (f"{stem}.e", f"{stem}.f"), self.power_sign[stem]
-        elif stem.startswith("bond") and stem[4:].isdigit() and variable in ("e", "f", "power"):
+            return self.power_sign[stem], f"{stem}.e", f"{stem}.f"
+        if stem.startswith("bond") and stem[4:].isdigit() and variable in ("e", "f", "power"):
             number = int(stem[4:])
             if number in self.bond_alias and variable != "power":
-                return self._find(f"{self.bond_alias[number]}.{variable}")
+                return self._resolve(f"{self.bond_alias[number]}.{variable}")
             if variable == "power" and 1 <= number <= self.n_bonds:
-                product, sign = (f"{stem}.e", f"{stem}.f"), 1
-        if product is None:
+                return 1, f"{stem}.e", f"{stem}.f"
+        return None
+
+    def _find(self, name: str) -> np.ndarray | None:
+        """Column ``name``'s values, None where this result has no such column."""
+        source = self._resolve(name)
+        if source is None:
             return None
-        effort, flow = (self._find(part) for part in product)
+        if isinstance(source, str):
+            if source == "t":
+                return self.t
+            if source in self._state_index:
+                return self.states[:, self._state_index[source]]
+            return self.outputs[:, self._output_index[source]]
+        sign, effort, flow = source
+        effort, flow = self._find(effort), self._find(flow)
         return None if effort is None or flow is None else sign * effort * flow
+
+    def _outputs_of(self, name: str) -> set[str] | None:
+        """The outputs column ``name`` is computed from (none for ``t`` and the states); None: no such column."""
+        source = self._resolve(name)
+        if isinstance(source, str):
+            return {source} & self._output_index.keys()
+        if source is None:
+            return None
+        parts = [self._outputs_of(part) for part in source[1:]]
+        return None if None in parts else set().union(*parts)
+
+    def kept_outputs(self, wanted) -> list[int]:
+        """The indices into ``output_names`` of the outputs the columns ``wanted`` need, in their order
+        (``Model.simulate(outputs=...)`` asks a result of every output, with no rows, before the run);
+        :class:`~powerbond.errors.ModelError` naming the columns that are none of this result's."""
+        kept, unknown = set(), []
+        for name in wanted:
+            needs = self._outputs_of(name)
+            if needs is None:
+                unknown.append(name)
+            else:
+                kept |= needs
+        if unknown:
+            import difflib
+
+            from powerbond.errors import ModelError, Problem
+
+            known = self.columns(bonds=True)
+
+            def hint(name: str) -> str:
+                close = difflib.get_close_matches(name, known, n=1)
+                return f" (did you mean '{close[0]}'?)" if close else ""
+
+            raise ModelError([Problem("no such column: the columns are the states, the signals and NAME.e, NAME.f, "
+                                      f"NAME.power of the one-port elements{hint(name)}", where=f"column '{name}'")
+                              for name in unknown])
+        return sorted(self._output_index[name] for name in kept)
 
     def columns(self, *, bonds: bool = False) -> list[str]:
         names = ["t", *self.storage_names, *self.signal_names]
