@@ -9,7 +9,8 @@ power balance, and the modes of the linearised model straight ahead and in the s
 (``model.linearize(at=..., t=...)``). ``--out`` draws the yaw rate, the roll angle, the four normal
 loads and the steering angles over time. ``--checks`` also prints the hand formulas of
 tests/test_handling_car.py beside the model's values (steady roll, load transfer, roll modes,
-steering ratio and compliance, understeer gradient).
+steering ratio and compliance, understeer gradient) and of tests/test_handling_car_pitch.py
+(braking: the axle loads' statics, the pitch and heave on the wheel rates).
 """
 
 from __future__ import annotations
@@ -173,14 +174,38 @@ def checks(model) -> None:
     end, v = steady(model, sw_step=0.5)
     loose, _ = steady(model, sw_step=0.5, p_dz=0.0)
     loose, _ = steady(model, sw_step=0.5 * end["a_y"] / loose["a_y"], p_dz=0.0)
-    shifted = []
-    for axle, C_i, B in (("f", C_f, v["B_f"]), ("r", C_r, v["B_r"])):
-        transfer = (end[f"load_{axle}r"] - end[f"load_{axle}l"]) / 2
-        shifted.append(C_i + 2 * B * v["C"] * v["D"] * v["p_dz"] * transfer ** 2 / v[f"F_zs_{axle}"])
-    term = v["m"] / v["L"] * (v["b"] * (1 / shifted[0] - 1 / C_f) - v["a"] * (1 / shifted[1] - 1 / C_r))
+    def axle_stiffness(run, axle, p_dz):
+        B, nominal = v[f"B_{axle}"], v[f"F_zs_{axle}"]
+        return sum(B * v["C"] * v["D"] * load * (1 + p_dz * (load - nominal) / nominal)
+                   for load in (run[f"load_{axle}l"], run[f"load_{axle}r"]))
+
+    front, rear = (axle_stiffness(end, axle, v["p_dz"]) for axle in "fr")
+    front_loose, rear_loose = (axle_stiffness(loose, axle, 0.0) for axle in "fr")
+    term = v["m"] / v["L"] * (v["b"] * (1 / front - 1 / front_loose) - v["a"] * (1 / rear - 1 / rear_loose))
     got = understeer(end, v) - understeer(loose, v)
     print(f"  at a_y {end['a_y']:.4f} m/s^2 the load transfer adds {got:.4e} rad/(m/s^2) to K_us (p_dz "
           f"{v['p_dz']:g} against 0 at the same a_y); second-order formula {term:.4e} ({got / term - 1:+.1e})")
+    braking_checks(model)
+
+
+def braking_checks(model) -> None:
+    """Straight braking at 3.5 m/s^2 from 0.5 s, read at 5 s: the front axle's load from the whole
+    car's statics and the heave and pitch from the wheel rates (tests/test_handling_car_pitch.py)."""
+    params = {"sw_step": 0.0, "a_brake": 3.5, "t_brake": 0.5}
+    run = model.simulate(5.0, method="rk4", dt=1e-3, output_dt=0.5, params=params)
+    v = model.parameter_values(params)
+    end = {name: float(run[name][-1]) for name in ("pitch_angle", "heave_position", "load_fl", "load_fr")}
+    a, L, h_p = 3.5, v["L"], v["h_p"]
+    static = v["m"] * v["g"] * v["b"] / L
+    front = static + (v["m"] * a * v["h_cg"] - v["m_s"] * v["g"] * h_p * end["pitch_angle"]) / L
+    got = end["load_fl"] + end["load_fr"]
+    print(f"  braking 3.5 m/s^2: front axle {got:.3f} N (static {static:.3f}), statics {front:.3f} ({got / front - 1:+.1e})")
+    x = np.array([v["a"], v["a"], -v["b"], -v["b"]])
+    k = np.array([v["k_wf"], v["k_wf"], v["k_wr"], v["k_wr"]])
+    stiffness = np.array([[k.sum(), (k * x).sum()], [(k * x).sum(), (k * x * x).sum() - v["m_s"] * v["g"] * h_p]])
+    heave, pitch = np.linalg.solve(stiffness, [0.0, -v["m_s"] * h_p * a])
+    print(f"    pitch {end['pitch_angle']:.6e} rad, K^-1 [0, -m_s h_p a] {pitch:.6e} ({end['pitch_angle'] / pitch - 1:+.1e});"
+          f" heave {end['heave_position']:.6e} m, {heave:.6e} ({end['heave_position'] / heave - 1:+.1e})")
 
 
 def main(argv=None) -> int:

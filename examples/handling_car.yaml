@@ -1,4 +1,4 @@
-# A handling car with roll (issue 19; docs/handling.md): the planar car's forward and lateral
+# A handling car with roll, heave and pitch (issue 19; docs/handling.md): the planar car's forward and lateral
 # velocities and yaw rate (examples/planar_car.yaml) plus the sprung mass's roll phi about a
 # horizontal roll axis (phi > 0: the left side up, docs/conventions.md as examples/full_car.yaml),
 # corner springs and dampers through motion ratios, anti-roll bars, camber and toe over wheel travel
@@ -54,6 +54,21 @@
 # tyre's lateral force acts through the mechanical trail t_m (a TF of -t_m into the contact: the
 # contact patch, t_m behind the kingpin, slips sideways at -t_m delta'). The road wheels' angle
 # delta = (delta_sw - column twist) / i_s; at rest delta = delta_sw / i_s - t_m F_yf / (k_col i_s^2).
+#
+# Heave and pitch (the sprung mass's six degrees of freedom with u, w, r and phi). The sprung CoG
+# heaves by z (up > 0; an I of m_s, the springs measured from the static position) and pitches by
+# theta (nose up > 0) about a pitch axis h_pc under it (the pitch centre, one for braking and
+# driving: h_pc = 0 no anti-dive, h_pc = h_cs all of it), h_p = h_cs - h_pc above it. As for the roll,
+#   T = 1/2 m_u u^2 + 1/2 m_s (u - h_p theta')^2 + 1/2 I_ys theta'^2 = 1/2 m U^2 + 1/2 J_pitch theta'^2,
+#   U = u - (m_s h_p / m) theta',   J_pitch = I_ys + (m_s m_u / m) h_p^2
+# with u the base's forward velocity (where the tyres and the drive push: a 0-junction of U and a
+# TF of m_s h_p / m from the pitch rate) and U the whole car's CoG (the Euler MGY's). Each corner at
+# (x, y) travels -(z + x theta + y phi) (three TFs into a 0-junction); the weight's moment
+# m_s g h_p theta by a second sink MTF, -h_p theta. The longitudinal load transfer, each wheel:
+#   -+ (m_s a_sx h_pc + m_u a_ux h_u) / (2 L)        (- front, + rear; the geometric and unsprung part)
+# a_ux = U' - r w + (m_s h_p / m) theta'' (the base), a_sx = a_ux - h_p theta'' (the sprung CoG),
+# besides the springs' own share. The drive: the PI force until t_brake, then the brakes' -m a_brake
+# (rising over t_brake_rise), both on the base.
 # Typical mid-size values (assumed where not from examples/planar_car.yaml).
 name: handling_car
 parameters:
@@ -62,6 +77,7 @@ parameters:
   m: m_s + m_u
   J_z: {value: 2500, unit: kg m^2, description: "yaw inertia, whole car"}
   I_xs: {value: 500, unit: kg m^2, description: "sprung mass's roll inertia about its CoG"}
+  I_ys: {value: 2000, unit: kg m^2, description: "sprung mass's pitch inertia about its CoG"}
   a: 1.2         # centre of gravity to front axle [m]
   b: 1.5         # centre of gravity to rear axle [m]
   L: a + b
@@ -74,12 +90,15 @@ parameters:
   h_cs: (m*h_cg - m_u*h_u)/m_s          # sprung CoG height [m]
   h_ra: (h_rc_f*b + h_rc_r*a)/L         # roll axis height under the CoG [m]
   h_s: h_cs - h_ra                      # sprung CoG above the roll axis [m]
+  h_pc: 0.10     # pitch centre height (one for braking and driving, both axles; assumed) [m]
+  h_p: h_cs - h_pc                      # sprung CoG above the pitch axis [m]
   m_sf: m_s*b/L                         # sprung mass on the front axle [kg]
   m_sr: m_s*a/L
   m_uf: m_u*b/L                         # unsprung mass, front axle [kg]
   m_ur: m_u*a/L
   I_x: I_xs + m_s*h_s**2                # roll inertia about the roll axis [kg m^2]
   J_roll: I_xs + m_s*m_u/m*h_s**2       # roll inertia about the whole car's CoG [kg m^2]
+  J_pitch: I_ys + m_s*m_u/m*h_p**2      # pitch inertia about the whole car's CoG [kg m^2]
   g: 9.81
   k_f: {value: 59000, unit: N/m, description: "front spring rate, at the spring"}
   k_r: {value: 30000, unit: N/m, description: "rear spring rate"}
@@ -128,6 +147,9 @@ parameters:
   sw_step: 0.5   # steering-wheel step [rad] (about 29 deg)
   t_step: 0.5    # [s] the step starts
   t_ramp: 0.15   # [s] its half-cosine rise
+  a_brake: 0.0   # deceleration the brakes apply from t_brake [m/s^2] (0: none)
+  t_brake: 100.0 # [s] the drive is cut and the brakes come on
+  t_brake_rise: 0.15   # [s] the brake force's linear rise
 tables:
   camber_f: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [3.6, 1.9, 1.0, -1.0, -2.05, -4.4]}    # [deg] over travel [m]
   camber_r: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [2.5, 1.35, 0.7, -0.7, -1.45, -3.1]}   # -0.35 deg / 10 mm
@@ -143,11 +165,16 @@ signals:
   delta_rr: toe_r(travel_rr)*pi/180
   steer_rate: steer.f                                  # delta' [rad/s]
   yaw_rate: yaw.f                                      # r [rad/s]
-  speed: forward.f                                     # u [m/s]
+  speed: forward.f                                     # U, the whole car's CoG [m/s]
+  base_speed: base.f                                   # u, the base (the pitch axis) [m/s]
   lateral_speed: axis.f                                # v, the roll axis [m/s]
   cg_lateral_speed: lateral.f                          # w, the whole car's CoG [m/s]
   roll_rate: roll.f                                    # phi' [rad/s]
   roll_angle: {der: roll_rate}                         # phi [rad]
+  pitch_rate: pitch.f                                  # theta' (nose up > 0) [rad/s]
+  pitch_angle: {der: pitch_rate}                       # theta [rad]
+  heave_rate: heave.f                                  # z' of the sprung CoG (up > 0) [m/s]
+  heave_position: {der: heave_rate}                    # z, from the static position [m]
   speed_error: {der: u_ref - speed}
   lateral_acceleration: lateral_mass.e/m + speed*yaw_rate    # of the whole car's CoG [m/s^2]
   roll_acceleration: roll_inertia.e/J_roll                   # phi'' [rad/s^2]
@@ -155,6 +182,11 @@ signals:
   sprung_acceleration: base_acceleration - h_s*roll_acceleration             # a_s
   transfer_f: (m_sf*sprung_acceleration*h_rc_f + m_uf*base_acceleration*h_u)/t_f   # geometric + unsprung [N]
   transfer_r: (m_sr*sprung_acceleration*h_rc_r + m_ur*base_acceleration*h_u)/t_r
+  longitudinal_acceleration: mass_u.e/m - yaw_rate*cg_lateral_speed          # of the whole car's CoG, body x [m/s^2]
+  pitch_acceleration: pitch_inertia.e/J_pitch                                # theta'' [rad/s^2]
+  base_longitudinal_acceleration: longitudinal_acceleration + m_s*h_p/m*pitch_acceleration
+  sprung_longitudinal_acceleration: base_longitudinal_acceleration - h_p*pitch_acceleration
+  pitch_transfer: (m_s*sprung_longitudinal_acceleration*h_pc + m_u*base_longitudinal_acceleration*h_u)/(2*L)   # per wheel, off the front [N]
   travel_fl: spring_fl.q/MR_f                          # wheel travel, bump > 0 [m]
   travel_fr: spring_fr.q/MR_f
   travel_rl: spring_rl.q/MR_r
@@ -163,10 +195,10 @@ signals:
   wheel_force_fr: MR_f*(spring_fr.e + damper_fr.e) + g_f*bar_f.e
   wheel_force_rl: MR_r*(spring_rl.e + damper_rl.e) - g_r*bar_r.e
   wheel_force_rr: MR_r*(spring_rr.e + damper_rr.e) + g_r*bar_r.e
-  load_fl: max(F_zs_f + wheel_force_fl - transfer_f, 0)   # F_z [N]
-  load_fr: max(F_zs_f + wheel_force_fr + transfer_f, 0)
-  load_rl: max(F_zs_r + wheel_force_rl - transfer_r, 0)
-  load_rr: max(F_zs_r + wheel_force_rr + transfer_r, 0)
+  load_fl: max(F_zs_f + wheel_force_fl - transfer_f - pitch_transfer, 0)   # F_z [N]
+  load_fr: max(F_zs_f + wheel_force_fr + transfer_f - pitch_transfer, 0)
+  load_rl: max(F_zs_r + wheel_force_rl - transfer_r + pitch_transfer, 0)
+  load_rr: max(F_zs_r + wheel_force_rr + transfer_r + pitch_transfer, 0)
   lean_fl: -roll_angle + camber_f(travel_fl)*pi/180     # wheel's top towards +y [rad]
   lean_fr: -roll_angle - camber_f(travel_fr)*pi/180
   lean_rl: -roll_angle + camber_r(travel_rl)*pi/180
@@ -179,10 +211,10 @@ signals:
   mu_fr: D*(1 + p_dz*(load_fr - F_z0_f)/F_z0_f)
   mu_rl: D*(1 + p_dz*(load_rl - F_z0_r)/F_z0_r)
   mu_rr: D*(1 + p_dz*(load_rr - F_z0_r)/F_z0_r)
-  rolling_speed_fl: abs(cos(delta_fl)*(speed - (t_f/2)*yaw_rate) + sin(delta_fl)*(lateral_speed + a*yaw_rate))
-  rolling_speed_fr: abs(cos(delta_fr)*(speed + (t_f/2)*yaw_rate) + sin(delta_fr)*(lateral_speed + a*yaw_rate))
-  rolling_speed_rl: abs(cos(delta_rl)*(speed - (t_r/2)*yaw_rate) + sin(delta_rl)*(lateral_speed - b*yaw_rate))
-  rolling_speed_rr: abs(cos(delta_rr)*(speed + (t_r/2)*yaw_rate) + sin(delta_rr)*(lateral_speed - b*yaw_rate))
+  rolling_speed_fl: abs(cos(delta_fl)*(base_speed - (t_f/2)*yaw_rate) + sin(delta_fl)*(lateral_speed + a*yaw_rate))
+  rolling_speed_fr: abs(cos(delta_fr)*(base_speed + (t_f/2)*yaw_rate) + sin(delta_fr)*(lateral_speed + a*yaw_rate))
+  rolling_speed_rl: abs(cos(delta_rl)*(base_speed - (t_r/2)*yaw_rate) + sin(delta_rl)*(lateral_speed - b*yaw_rate))
+  rolling_speed_rr: abs(cos(delta_rr)*(base_speed + (t_r/2)*yaw_rate) + sin(delta_rr)*(lateral_speed - b*yaw_rate))
   front_lateral_force: -(cos(delta_fl)*deflection_fl.e + cos(delta_fr)*deflection_fr.e)   # F_yf, body axes [N]
   rear_lateral_force: -(cos(delta_rl)*deflection_rl.e + cos(delta_rr)*deflection_rr.e)
 elements:
@@ -197,31 +229,52 @@ elements:
   yaw_inertia:  {type: I, inertia: J_z}
   roll_inertia: {type: I, inertia: J_roll}
   turning:  {type: MGY, ratio: -m*yaw.f}  # the Euler coupling of the turning axes
-  drive:    {type: MSe, effort: m*(k_u*(u_ref - speed) + k_ui*speed_error)}    # [N]
+  base_sum: {type: '0'}                  # u = U + (m_s h_p / m) theta': the force on the pitch axis
+  base:     {type: '1'}                  # u: the base, where the tyres and the drive push
+  pitch:    {type: '1'}                  # theta'
+  heave:    {type: '1'}                  # z'
+  pitch_inertia: {type: I, inertia: J_pitch}
+  heave_mass: {type: I, inertia: m_s}
+  pitch_lever: {type: TF, ratio: m_s*h_p/m}                  # theta' -> its share of u
+  pitch_sink: {type: MTF, ratio: -h_p*pitch_angle}           # theta' -> the sprung CoG's z'
+  drive:    {type: MSe, effort: "m*(k_u*(u_ref - speed) + k_ui*speed_error) if t < t_brake else -m*a_brake*min((t - t_brake)/t_brake_rise, 1)"}    # [N]
   roll_lever: {type: TF, ratio: m_s*h_s/m}                   # phi' -> its share of v
   sink:     {type: MTF, ratio: -h_s*roll_angle}              # phi' -> the sprung CoG's z'
+  height_sum: {type: '0'}                                  # the sprung CoG's z' from roll and pitch
   height:   {type: '1'}                                      # z' of the sprung CoG
   weight:   {type: Se, effort: -m_s*g}
   # corners: roll -> wheel travel -> spring travel (motion ratio) -> spring, damper
   lever_fl: {type: TF, ratio: -t_f/2}
+  heave_fl: {type: TF, ratio: -1}
+  pitch_fl: {type: TF, ratio: -a}
+  corner_fl: {type: '0'}                # travel = -(z + x theta + y phi)
   travel_fl_j: {type: '1'}
   mr_fl:    {type: TF, ratio: MR_f}
   strut_fl: {type: '1'}
   spring_fl: {type: C, stiffness: k_f}
   damper_fl: {type: R, resistance: c_f}
   lever_fr: {type: TF, ratio: t_f/2}
+  heave_fr: {type: TF, ratio: -1}
+  pitch_fr: {type: TF, ratio: -a}
+  corner_fr: {type: '0'}                # travel = -(z + x theta + y phi)
   travel_fr_j: {type: '1'}
   mr_fr:    {type: TF, ratio: MR_f}
   strut_fr: {type: '1'}
   spring_fr: {type: C, stiffness: k_f}
   damper_fr: {type: R, resistance: c_f}
   lever_rl: {type: TF, ratio: -t_r/2}
+  heave_rl: {type: TF, ratio: -1}
+  pitch_rl: {type: TF, ratio: b}
+  corner_rl: {type: '0'}                # travel = -(z + x theta + y phi)
   travel_rl_j: {type: '1'}
   mr_rl:    {type: TF, ratio: MR_r}
   strut_rl: {type: '1'}
   spring_rl: {type: C, stiffness: k_r}
   damper_rl: {type: R, resistance: c_r}
   lever_rr: {type: TF, ratio: t_r/2}
+  heave_rr: {type: TF, ratio: -1}
+  pitch_rr: {type: TF, ratio: b}
+  corner_rr: {type: '0'}                # travel = -(z + x theta + y phi)
   travel_rr_j: {type: '1'}
   mr_rr:    {type: TF, ratio: MR_r}
   strut_rr: {type: '1'}
@@ -278,34 +331,63 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [roll, roll_inertia]
   - [forward, turning]
   - [turning, lateral]
-  - [drive, forward]
+  - [forward, base_sum]
+  - [pitch, pitch_lever]
+  - [pitch_lever, base_sum]
+  - [base_sum, base]
+  - [drive, base]
+  - [pitch, pitch_inertia]
+  - [heave, heave_mass]
+  - [pitch, pitch_sink]
+  - [pitch_sink, height_sum]
   - [lateral, axis_sum]
   - [roll, roll_lever]
   - [roll_lever, axis_sum]
   - [axis_sum, axis]
   - [roll, sink]
-  - [sink, height]
+  - [sink, height_sum]
+  - [height_sum, height]
   - [weight, height]
   - [roll, lever_fl]
-  - [lever_fl, travel_fl_j]
+  - [lever_fl, corner_fl]
+  - [heave, heave_fl]
+  - [heave_fl, corner_fl]
+  - [pitch, pitch_fl]
+  - [pitch_fl, corner_fl]
+  - [corner_fl, travel_fl_j]
   - [travel_fl_j, mr_fl]
   - [mr_fl, strut_fl]
   - [strut_fl, spring_fl]
   - [strut_fl, damper_fl]
   - [roll, lever_fr]
-  - [lever_fr, travel_fr_j]
+  - [lever_fr, corner_fr]
+  - [heave, heave_fr]
+  - [heave_fr, corner_fr]
+  - [pitch, pitch_fr]
+  - [pitch_fr, corner_fr]
+  - [corner_fr, travel_fr_j]
   - [travel_fr_j, mr_fr]
   - [mr_fr, strut_fr]
   - [strut_fr, spring_fr]
   - [strut_fr, damper_fr]
   - [roll, lever_rl]
-  - [lever_rl, travel_rl_j]
+  - [lever_rl, corner_rl]
+  - [heave, heave_rl]
+  - [heave_rl, corner_rl]
+  - [pitch, pitch_rl]
+  - [pitch_rl, corner_rl]
+  - [corner_rl, travel_rl_j]
   - [travel_rl_j, mr_rl]
   - [mr_rl, strut_rl]
   - [strut_rl, spring_rl]
   - [strut_rl, damper_rl]
   - [roll, lever_rr]
-  - [lever_rr, travel_rr_j]
+  - [lever_rr, corner_rr]
+  - [heave, heave_rr]
+  - [heave_rr, corner_rr]
+  - [pitch, pitch_rr]
+  - [pitch_rr, corner_rr]
+  - [corner_rr, travel_rr_j]
   - [travel_rr_j, mr_rr]
   - [mr_rr, strut_rr]
   - [strut_rr, spring_rr]
@@ -326,7 +408,7 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [rack, steer]
   - [steer, steer_inertia]
   - [steer, steer_damping]
-  - [forward, steer_u_fl]
+  - [base, steer_u_fl]
   - [steer_u_fl, contact_fl]
   - [axis, steer_v_fl]
   - [steer_v_fl, contact_fl]
@@ -336,7 +418,7 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [trail_fl, contact_fl]
   - [contact_fl, deflection_fl]
   - [contact_fl, sliding_fl]
-  - [forward, steer_u_fr]
+  - [base, steer_u_fr]
   - [steer_u_fr, contact_fr]
   - [axis, steer_v_fr]
   - [steer_v_fr, contact_fr]
@@ -346,7 +428,7 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [trail_fr, contact_fr]
   - [contact_fr, deflection_fr]
   - [contact_fr, sliding_fr]
-  - [forward, steer_u_rl]
+  - [base, steer_u_rl]
   - [steer_u_rl, contact_rl]
   - [axis, steer_v_rl]
   - [steer_v_rl, contact_rl]
@@ -354,7 +436,7 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [steer_r_rl, contact_rl]
   - [contact_rl, deflection_rl]
   - [contact_rl, sliding_rl]
-  - [forward, steer_u_rr]
+  - [base, steer_u_rr]
   - [steer_u_rr, contact_rr]
   - [axis, steer_v_rr]
   - [steer_v_rr, contact_rr]

@@ -39,7 +39,7 @@ def steady(model, tables=None, **params):
     result = model.simulate(6.0, method="rk4", dt=1e-3, output_dt=0.5, params=params, tables=tables)
     end = {name: float(result[name][-1]) for name in
            ("speed", "yaw_rate", "roll_angle", "delta", "delta_sw", "load_fl", "load_fr", "load_rl", "load_rr",
-            "deflection_fl.e", "deflection_fr.e")}
+            "deflection_fl.e", "deflection_fr.e", "longitudinal_acceleration", "pitch_angle", "heave_position")}
     end["a_y"] = end["speed"] * end["yaw_rate"]
     return end, model.parameter_values(params)
 
@@ -74,7 +74,8 @@ def test_the_steady_roll_angle_is_the_roll_gradients(model, steer):
 def test_the_steady_load_transfer_per_axle_is_the_elastic_plus_the_geometric_part(model, steer):
     """(F_z,right - F_z,left) / 2 of each axle = K_phi,i phi / t_i + m_s,i a_y h_rc,i / t_i
     + m_u,i a_y h_u / t_i (the roll angle the model's; a_y = u r), to 1 %; the loads of an axle sum
-    to its static load (no longitudinal transfer), and the front, stiffer in roll, takes more."""
+    to its static load less the longitudinal transfer (axle_load: the body's x-axis sees -r w of the
+    turn's centripetal acceleration at a sideslip), and the front, stiffer in roll, takes more."""
     end, v = steady(model, sw_step=steer)
     front, rear = roll_stiffness(v)
     phi, a_y, L = end["roll_angle"], end["a_y"], v["L"]
@@ -85,8 +86,18 @@ def test_the_steady_load_transfer_per_axle_is_the_elastic_plus_the_geometric_par
         left, right = end[f"load_{axle}l"], end[f"load_{axle}r"]
         transfers[axle] = (right - left) / 2
         assert transfers[axle] == pytest.approx(expected, rel=1e-2)
-        assert left + right == pytest.approx(v["m"] * v["g"] * share, rel=1e-9)
+        assert left + right == pytest.approx(axle_load(v, end, axle), rel=1e-6)
     assert transfers["f"] / v["m"] / (v["b"] / L) > transfers["r"] / v["m"] / (v["a"] / L)
+
+
+def axle_load(v, end, axle):
+    """An axle's load from the whole car's statics about the other axle's contact line: the static
+    m g (b or a) / L, less (m a_x h_cg + m_s g h_p theta) / L on the front (more on the rear), a_x
+    the CoG's acceleration along the body's x, theta the pitch (nose up > 0), h_p the sprung CoG over
+    the pitch axis (its weight moves back by h_p theta)."""
+    L = v["L"]
+    shift = (v["m"] * end["longitudinal_acceleration"] * v["h_cg"] + v["m_s"] * v["g"] * v["h_p"] * end["pitch_angle"]) / L
+    return v["m"] * v["g"] * v["b"] / L - shift if axle == "f" else v["m"] * v["g"] * v["a"] / L + shift
 
 
 def roll_mode(linear):
@@ -185,31 +196,35 @@ def test_the_understeer_gradient_at_low_lateral_acceleration_is_the_linear_formu
     assert end["a_y"] < 0.7
 
 
+def axle_cornering_stiffness(v, end, axle, p_dz):
+    """An axle's cornering stiffness at a run's loads: its two tyres' B C D F_z (1 + p_dz (F_z - F_z0) / F_z0)."""
+    B = v["B_f"] if axle == "f" else v["B_r"]
+    nominal = v["m"] * v["g"] * (v["b"] if axle == "f" else v["a"]) / v["L"] / 2
+    return sum(B * v["C"] * v["D"] * load * (1 + p_dz * (load - nominal) / nominal)
+               for load in (end[f"load_{axle}l"], end[f"load_{axle}r"]))
+
+
 def test_the_load_transfers_part_of_the_understeer_at_3_m_s2(model):
     """At 3.15 m/s^2 the understeer gradient exceeds the same car's without load sensitivity
     (p_dz = 0, at the same a_y) by the load transfer's second-order term
-    (m / L)(b (1/C_f' - 1/C_f) - a (1/C_r' - 1/C_r)), C_i' = C_i + 2 B_i C D p_dz dF_z,i^2 / F_z,i
-    (two tyres of stiffness B C D F_z (1 + p_dz dF / F_z) at F_z +- dF), to 10 %."""
+    (m / L)(b (1/C_f' - 1/C_f'') - a (1/C_r' - 1/C_r'')), C_i' the axle's two tyres of stiffness
+    B C D F_z (1 + p_dz (F_z - F_z0) / F_z0) at the run's loads (F_z0 +- dF plus the small
+    longitudinal shift of a turn at a sideslip), C_i'' the same at p_dz = 0, to 10 %."""
     end, v = steady(model, sw_step=0.5)
     insensitive, _ = steady(model, sw_step=0.5, p_dz=0.0)
     matched, _ = steady(model, sw_step=0.5 * end["a_y"] / insensitive["a_y"], p_dz=0.0)
     assert matched["a_y"] == pytest.approx(end["a_y"], rel=1e-3)
-    _, _, (C_f, C_r) = linear_understeer(v)
-    L = v["L"]
-    shifted = []
-    for axle, stiffness, static in (("f", C_f, v["m"] * v["g"] * v["b"] / L / 2), ("r", C_r, v["m"] * v["g"] * v["a"] / L / 2)):
-        transfer = (end[f"load_{axle}r"] - end[f"load_{axle}l"]) / 2
-        B = v["B_f"] if axle == "f" else v["B_r"]
-        shifted.append(stiffness + 2 * B * v["C"] * v["D"] * v["p_dz"] * transfer ** 2 / static)
-    expected = v["m"] / L * (v["b"] * (1 / shifted[0] - 1 / C_f) - v["a"] * (1 / shifted[1] - 1 / C_r))
+    front, rear = (axle_cornering_stiffness(v, end, axle, v["p_dz"]) for axle in "fr")
+    front_matched, rear_matched = (axle_cornering_stiffness(v, matched, axle, 0.0) for axle in "fr")
+    expected = v["m"] / v["L"] * (v["b"] * (1 / front - 1 / front_matched) - v["a"] * (1 / rear - 1 / rear_matched))
     assert expected > 0
     assert measured_understeer(end, v) - measured_understeer(matched, v) == pytest.approx(expected, rel=0.1)
 
 
 def test_a_step_steer_overshoots_in_roll_and_yaw_and_the_power_balances(model):
     """The steering wheel turns by 0.5 rad over 0.15 s at 20 m/s: the roll angle and the yaw rate
-    overshoot their steady values (by more than 2 % and 4 %) and settle (to 1e-4 over the last
-    second); the outer wheels load and the inner unload; the one-port powers sum to zero within
+    overshoot their steady values (by more than 2 % and 4 %) and settle (to 2e-4 over the last
+    second: the speed's PI loop, pole -0.44 1/s, still takes up the turn's drag there); the outer wheels load and the inner unload; the one-port powers sum to zero within
     1e-9 of the largest."""
     result = model.simulate(6.0, method="rk4", dt=1e-3, output_dt=0.005)
     t = np.asarray(result.t)
@@ -218,7 +233,7 @@ def test_a_step_steer_overshoots_in_roll_and_yaw_and_the_power_balances(model):
     for signal, margin in ((roll, 1.02), (yaw, 1.04)):
         final = signal[-1]
         assert signal.max() > margin * final > 0
-        assert np.ptp(signal[last]) < 1e-4 * final
+        assert np.ptp(signal[last]) < 2e-4 * final
     peak = int(np.argmax(roll))
     assert 0.6 < t[peak] < 1.5
     assert result["load_fr"][-1] > result["load_fl"][-1] and result["load_rr"][-1] > result["load_rl"][-1]
