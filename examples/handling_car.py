@@ -9,8 +9,8 @@ power balance, and the modes of the linearised model straight ahead and in the s
 (``model.linearize(at=..., t=...)``). ``--out`` draws the yaw rate, the roll angle, the four normal
 loads and the steering angles over time. ``--checks`` also prints the hand formulas of
 tests/test_handling_car.py beside the model's values (steady roll, load transfer, roll modes,
-steering ratio and compliance, understeer gradient) and of tests/test_handling_car_pitch.py
-(braking: the axle loads' statics, the pitch and heave on the wheel rates).
+steering ratio and compliance, understeer gradient) and of tests/test_handling_car_body.py
+(braking: the axle loads' statics, the pitch and heave on the wheel rates; the track change).
 """
 
 from __future__ import annotations
@@ -186,11 +186,12 @@ def checks(model) -> None:
     print(f"  at a_y {end['a_y']:.4f} m/s^2 the load transfer adds {got:.4e} rad/(m/s^2) to K_us (p_dz "
           f"{v['p_dz']:g} against 0 at the same a_y); second-order formula {term:.4e} ({got / term - 1:+.1e})")
     braking_checks(model)
+    track_change_checks(model)
 
 
 def braking_checks(model) -> None:
     """Straight braking at 3.5 m/s^2 from 0.5 s, read at 5 s: the front axle's load from the whole
-    car's statics and the heave and pitch from the wheel rates (tests/test_handling_car_pitch.py)."""
+    car's statics and the heave and pitch from the wheel rates (tests/test_handling_car_body.py)."""
     params = {"sw_step": 0.0, "a_brake": 3.5, "t_brake": 0.5}
     run = model.simulate(5.0, method="rk4", dt=1e-3, output_dt=0.5, params=params)
     v = model.parameter_values(params)
@@ -206,6 +207,35 @@ def braking_checks(model) -> None:
     heave, pitch = np.linalg.solve(stiffness, [0.0, -v["m_s"] * h_p * a])
     print(f"    pitch {end['pitch_angle']:.6e} rad, K^-1 [0, -m_s h_p a] {pitch:.6e} ({end['pitch_angle'] / pitch - 1:+.1e});"
           f" heave {end['heave_position']:.6e} m, {heave:.6e} ({end['heave_position'] / heave - 1:+.1e})")
+
+
+
+def track_change_checks(model, raised: float = 0.08) -> None:
+    """The step steer with the front track changing beyond its roll centre's by s = 2 raised / t_f
+    per metre of bump (the roll centre ``raised`` higher), against the same turn without."""
+    from powerbond.graph import Table
+
+    v = model.parameter_values()
+    slope = 2 * raised / v["t_f"]
+    names = ("speed", "yaw_rate", "roll_angle", "heave_position", "lateral_acceleration", "front_lateral_force",
+             "load_fl", "load_fr", "load_rl", "load_rr")
+    runs = {}
+    for label, tables in (("without", None),
+                          ("with", {"track_f": Table.of("track_f", (-0.08, 0.08), (-0.08 * slope, 0.08 * slope))})):
+        result = model.simulate(6.0, method="rk4", dt=1e-3, output_dt=0.5, tables=tables)
+        runs[label] = {name: float(result[name][-1]) for name in names}
+    net = v["K_phi_f"] + v["K_phi_r"] - v["m_s"] * v["g"] * v["h_s"]
+    print(f"  track change, front roll centre {raised:g} m higher (s = {slope:.5f}):")
+    for label, end in runs.items():
+        a_y = end["speed"] * end["yaw_rate"]
+        lift = raised * end["front_lateral_force"] if label == "with" else 0.0
+        formula = (v["m_s"] * a_y * v["h_s"] - lift) / net
+        moment = ((end["load_fr"] - end["load_fl"]) * v["t_f"] + (end["load_rr"] - end["load_rl"]) * v["t_r"]) / 2
+        statics = v["m"] * end["lateral_acceleration"] * v["h_cg"] + v["m_s"] * v["g"] * v["h_s"] * end["roll_angle"]
+        print(f"    {label:7s}: roll {math.degrees(end['roll_angle']):.4f} deg, (m_s a_y h_s - dh F_yf) / (K - m_s g h_s)"
+              f" {math.degrees(formula):.4f} ({end['roll_angle'] / formula - 1:+.1e}); front transfer "
+              f"{end['load_fr'] - end['load_fl']:.1f} N; heave {1e3 * end['heave_position']:.3f} mm; yaw rate "
+              f"{end['yaw_rate']:.5f} rad/s; moment {moment:.3f} N m, m a_y h_cg + m_s g h_s phi {statics:.3f}")
 
 
 def main(argv=None) -> int:

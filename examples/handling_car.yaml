@@ -55,6 +55,14 @@
 # contact patch, t_m behind the kingpin, slips sideways at -t_m delta'). The road wheels' angle
 # delta = (delta_sw - column twist) / i_s; at rest delta = delta_sw / i_s - t_m F_yf / (k_col i_s^2).
 #
+# Track change beyond the roll centre's (tables track_f, track_r: the contact patch's outward shift
+# [m] over travel [m], less the linear 2 h_rc z / t the roll centre holds; shipped at zero, roll
+# centres that do not migrate): its slope s(z) (a central difference over 0.2 mm) moves the patch
+# outward at s z' (an MTF from the wheel's travel into its contact junction, cos(delta) s, - on the
+# right), and by the same MTF the tyre's lateral force jacks the wheel's travel, +-cos(delta) s F, a
+# vertical force through the links that the wheel's load carries. A constant s raises the roll
+# centre by s t / 2.
+#
 # Heave and pitch (the sprung mass's six degrees of freedom with u, w, r and phi). The sprung CoG
 # heaves by z (up > 0; an I of m_s, the springs measured from the static position) and pitches by
 # theta (nose up > 0) about a pitch axis h_pc under it (the pitch centre, one for braking and
@@ -155,6 +163,8 @@ tables:
   camber_r: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [2.5, 1.35, 0.7, -0.7, -1.45, -3.1]}   # -0.35 deg / 10 mm
   toe_f: {x: [-0.08, 0.08], values: [0, 0]}   # toe-in [deg] over travel [m]: none
   toe_r: {x: [-0.08, 0.08], values: [0, 0]}
+  track_f: {x: [-0.08, 0.08], values: [0, 0]}   # track change beyond the roll centre's [m] over travel [m]: none
+  track_r: {x: [-0.08, 0.08], values: [0, 0]}
 signals:
   delta_sw: "sw_step*(0 if t < t_step else (1 if t > t_step + t_ramp else 0.5 - 0.5*cos(pi*(t - t_step)/t_ramp)))"
   sw_rate: "sw_step*pi/(2*t_ramp)*sin(pi*(t - t_step)/t_ramp) if t_step <= t <= t_step + t_ramp else 0"
@@ -188,13 +198,17 @@ signals:
   sprung_longitudinal_acceleration: base_longitudinal_acceleration - h_p*pitch_acceleration
   pitch_transfer: (m_s*sprung_longitudinal_acceleration*h_pc + m_u*base_longitudinal_acceleration*h_u)/(2*L)   # per wheel, off the front [N]
   travel_fl: spring_fl.q/MR_f                          # wheel travel, bump > 0 [m]
+  scrub_fl: (track_f(travel_fl + 1e-4) - track_f(travel_fl - 1e-4))/2e-4   # the track change's slope [m/m]
   travel_fr: spring_fr.q/MR_f
+  scrub_fr: (track_f(travel_fr + 1e-4) - track_f(travel_fr - 1e-4))/2e-4
   travel_rl: spring_rl.q/MR_r
+  scrub_rl: (track_r(travel_rl + 1e-4) - track_r(travel_rl - 1e-4))/2e-4
   travel_rr: spring_rr.q/MR_r
-  wheel_force_fl: MR_f*(spring_fl.e + damper_fl.e) - g_f*bar_f.e    # elastic: spring, damper, bar [N]
-  wheel_force_fr: MR_f*(spring_fr.e + damper_fr.e) + g_f*bar_f.e
-  wheel_force_rl: MR_r*(spring_rl.e + damper_rl.e) - g_r*bar_r.e
-  wheel_force_rr: MR_r*(spring_rr.e + damper_rr.e) + g_r*bar_r.e
+  scrub_rr: (track_r(travel_rr + 1e-4) - track_r(travel_rr - 1e-4))/2e-4
+  wheel_force_fl: cos(delta_fl)*scrub_fl*deflection_fl.e + MR_f*(spring_fl.e + damper_fl.e) - g_f*bar_f.e    # spring, damper, bar and the links' jacking [N]
+  wheel_force_fr: -cos(delta_fr)*scrub_fr*deflection_fr.e + MR_f*(spring_fr.e + damper_fr.e) + g_f*bar_f.e
+  wheel_force_rl: cos(delta_rl)*scrub_rl*deflection_rl.e + MR_r*(spring_rl.e + damper_rl.e) - g_r*bar_r.e
+  wheel_force_rr: -cos(delta_rr)*scrub_rr*deflection_rr.e + MR_r*(spring_rr.e + damper_rr.e) + g_r*bar_r.e
   load_fl: max(F_zs_f + wheel_force_fl - transfer_f - pitch_transfer, 0)   # F_z [N]
   load_fr: max(F_zs_f + wheel_force_fr + transfer_f - pitch_transfer, 0)
   load_rl: max(F_zs_r + wheel_force_rl - transfer_r + pitch_transfer, 0)
@@ -304,24 +318,28 @@ elements:
   steer_v_fl: {type: MTF, ratio: cos(delta_fl)}
   steer_r_fl: {type: MTF, ratio: a*cos(delta_fl) + (t_f/2)*sin(delta_fl)}
   contact_fl: {type: '0'}
+  scrub_mtf_fl: {type: MTF, ratio: cos(delta_fl)*scrub_fl}   # travel -> the patch's outward scrub
   deflection_fl: {type: C, effort: "load_fl*mu_fl*sin(C*atan(B_f*slip_fl - E*(B_f*slip_fl - atan(B_f*slip_fl))))"}
   sliding_fl: {type: R, flow: "rolling_speed_fl*deflection_fl.q/sigma"}
   steer_u_fr: {type: MTF, ratio: -sin(delta_fr)}
   steer_v_fr: {type: MTF, ratio: cos(delta_fr)}
   steer_r_fr: {type: MTF, ratio: a*cos(delta_fr) - (t_f/2)*sin(delta_fr)}
   contact_fr: {type: '0'}
+  scrub_mtf_fr: {type: MTF, ratio: -cos(delta_fr)*scrub_fr}
   deflection_fr: {type: C, effort: "load_fr*mu_fr*sin(C*atan(B_f*slip_fr - E*(B_f*slip_fr - atan(B_f*slip_fr))))"}
   sliding_fr: {type: R, flow: "rolling_speed_fr*deflection_fr.q/sigma"}
   steer_u_rl: {type: MTF, ratio: -sin(delta_rl)}
   steer_v_rl: {type: MTF, ratio: cos(delta_rl)}
   steer_r_rl: {type: MTF, ratio: -b*cos(delta_rl) + (t_r/2)*sin(delta_rl)}
   contact_rl: {type: '0'}
+  scrub_mtf_rl: {type: MTF, ratio: cos(delta_rl)*scrub_rl}
   deflection_rl: {type: C, effort: "load_rl*mu_rl*sin(C*atan(B_r*slip_rl - E*(B_r*slip_rl - atan(B_r*slip_rl))))"}
   sliding_rl: {type: R, flow: "rolling_speed_rl*deflection_rl.q/sigma"}
   steer_u_rr: {type: MTF, ratio: -sin(delta_rr)}
   steer_v_rr: {type: MTF, ratio: cos(delta_rr)}
   steer_r_rr: {type: MTF, ratio: -b*cos(delta_rr) - (t_r/2)*sin(delta_rr)}
   contact_rr: {type: '0'}
+  scrub_mtf_rr: {type: MTF, ratio: -cos(delta_rr)*scrub_rr}
   deflection_rr: {type: C, effort: "load_rr*mu_rr*sin(C*atan(B_r*slip_rr - E*(B_r*slip_rr - atan(B_r*slip_rr))))"}
   sliding_rr: {type: R, flow: "rolling_speed_rr*deflection_rr.q/sigma"}
 bonds:            # [tail, head]: positive power flows from tail to head
@@ -416,6 +434,8 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [steer_r_fl, contact_fl]
   - [steer, trail_fl]
   - [trail_fl, contact_fl]
+  - [travel_fl_j, scrub_mtf_fl]
+  - [scrub_mtf_fl, contact_fl]
   - [contact_fl, deflection_fl]
   - [contact_fl, sliding_fl]
   - [base, steer_u_fr]
@@ -426,6 +446,8 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [steer_r_fr, contact_fr]
   - [steer, trail_fr]
   - [trail_fr, contact_fr]
+  - [travel_fr_j, scrub_mtf_fr]
+  - [scrub_mtf_fr, contact_fr]
   - [contact_fr, deflection_fr]
   - [contact_fr, sliding_fr]
   - [base, steer_u_rl]
@@ -434,6 +456,8 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [steer_v_rl, contact_rl]
   - [yaw, steer_r_rl]
   - [steer_r_rl, contact_rl]
+  - [travel_rl_j, scrub_mtf_rl]
+  - [scrub_mtf_rl, contact_rl]
   - [contact_rl, deflection_rl]
   - [contact_rl, sliding_rl]
   - [base, steer_u_rr]
@@ -442,6 +466,8 @@ bonds:            # [tail, head]: positive power flows from tail to head
   - [steer_v_rr, contact_rr]
   - [yaw, steer_r_rr]
   - [steer_r_rr, contact_rr]
+  - [travel_rr_j, scrub_mtf_rr]
+  - [scrub_mtf_rr, contact_rr]
   - [contact_rr, deflection_rr]
   - [contact_rr, sliding_rr]
 simulation: {t_end: 6, method: rk4, dt: 0.001, output_dt: 0.01}

@@ -1,5 +1,5 @@
-"""The handling car's heave and pitch (examples/handling_car.yaml, docs/handling.md "Heave and
-pitch"): the sprung mass's six degrees of freedom with the planar motion, against hand derivations
+"""The handling car's heave and pitch and its links' track change (examples/handling_car.yaml,
+docs/handling.md "Heave and pitch", "Track change"): the sprung mass's six degrees of freedom with the planar motion, against hand derivations
 written here:
 
 * the heave and pitch modes from the 2 x 2 mass, damping and stiffness matrices of the sprung mass
@@ -8,8 +8,14 @@ written here:
 * braking: the axle loads from the whole car's statics, front + (m a h_cg + m_s g h_p |theta|) / L,
   and the heave and pitch from K [z, theta] = [0, -m_s h_p a] (the braking force through the
   pitch axis, h_p above it); with the pitch centre at the sprung CoG (100 % anti-dive) no pitch;
-* braking in a turn: the one-port powers sum to zero."""
+* braking in a turn: the one-port powers sum to zero;
+* track change beyond the roll centre's (the tables track_f, track_r): a constant slope s raises
+  the axle's roll centre by dh = s t / 2, so the links carry dh F_y / t more of the transfer and
+  jack the body up, the roll angle is (m_s a_y h_s - dh F_yf) / (K_phi - m_s g h_s), the heave and
+  pitch K^-1 [sum jack, sum x jack + m_s h_p a_x], and the whole car's moment about its
+  centreline, sum (F_z,right - F_z,left) t / 2 = m a_y h_cg + m_s g h_s phi, still holds."""
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +23,7 @@ import pytest
 
 import powerbond
 from powerbond.analysis import modes
+from powerbond.graph import Table
 
 HANDLING_CAR = Path(__file__).resolve().parent.parent / "examples" / "handling_car.yaml"
 
@@ -115,3 +122,70 @@ def test_braking_in_a_turn_loads_the_outer_front_wheel_most_and_the_power_balanc
     assert result["pitch_angle"][-1] < 0 < result["roll_angle"][-1]
     scale = max(float(np.max(np.abs(result[name]))) for name in result.columns() if name.endswith(".power"))
     assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
+
+
+RAISED = 0.08    # the front roll centre raised by 8 cm through the track change's slope [m]
+
+
+def turned(model, tables=None):
+    """Six seconds of the step steer (0.5 rad at the steering wheel, 3.1 m/s^2): the end values."""
+    result = model.simulate(6.0, method="rk4", dt=1e-3, output_dt=0.5, tables=tables)
+    names = ("speed", "yaw_rate", "roll_angle", "pitch_angle", "heave_position", "lateral_acceleration",
+             "longitudinal_acceleration", "front_lateral_force", "delta_fl", "delta_fr", "deflection_fl.e",
+             "deflection_fr.e", "load_fl", "load_fr", "load_rl", "load_rr")
+    return {name: float(result[name][-1]) for name in names}, result
+
+
+@pytest.fixture(scope="module")
+def track_change(model):
+    """The turn with the front track changing by s = 2 dh / t_f per metre of bump beyond the roll
+    centre's (a linear table), and the same turn without; the parameter values."""
+    v = model.parameter_values()
+    slope = 2 * RAISED / v["t_f"]
+    tables = {"track_f": Table.of("track_f", (-0.08, 0.08), (-0.08 * slope, 0.08 * slope))}
+    return turned(model, tables), turned(model), v, slope
+
+
+def test_track_change_raises_the_roll_centre_the_roll_falls_by_its_jacking(track_change):
+    """The jacking's roll moment -dh F_yf: phi = (m_s a_y h_s - dh F_yf) / (K_phi - m_s g h_s) to
+    1e-3 (a_y = u r), 10 % less roll than without; the front axle's transfer (F_z,fr - F_z,fl) / 2 is
+    the roll-centre formula's plus dh F_yf / t_f to 1e-3; the one-port powers sum to zero."""
+    (end, result), (plain, _), v, _ = track_change
+    net = v["K_phi_f"] + v["K_phi_r"] - v["m_s"] * v["g"] * v["h_s"]
+    a_y = end["speed"] * end["yaw_rate"]
+    expected = (v["m_s"] * a_y * v["h_s"] - RAISED * end["front_lateral_force"]) / net
+    assert end["roll_angle"] == pytest.approx(expected, rel=1e-3)
+    assert 0.85 < end["roll_angle"] / plain["roll_angle"] < 0.95
+    front = (v["K_phi_f"] * end["roll_angle"] + v["m_sf"] * a_y * v["h_rc_f"] + v["m_uf"] * a_y * v["h_u"]
+             + RAISED * end["front_lateral_force"]) / v["t_f"]
+    assert (end["load_fr"] - end["load_fl"]) / 2 == pytest.approx(front, rel=1e-3)
+    scale = max(float(np.max(np.abs(result[name]))) for name in result.columns() if name.endswith(".power"))
+    assert np.max(np.abs(result.power_balance())) < 1e-9 * scale
+
+
+def test_track_change_jacks_the_body_up_by_the_wheel_rates(track_change):
+    """Each front wheel's link pushes the body up by jack = +-cos(delta) s F (F the tyre's lateral
+    force in its own axes, + left, - right): the heave and pitch are the wheel rates' response,
+    K [z, theta] = [sum jack, sum x jack + m_s h_p a_x] (a_x the turn's -r w along the body), to 1e-3;
+    the outer wheel's larger force lifts the body, 0.64 mm here."""
+    (end, _), (plain, _), v, slope = track_change
+    jacks = [math.cos(end["delta_fl"]) * slope * end["deflection_fl.e"],
+             -math.cos(end["delta_fr"]) * slope * end["deflection_fr.e"]]
+    _, _, stiffness = heave_pitch_matrices(v)
+    h_p = v["h_cs"] - v["h_pc"]
+    forces = [sum(jacks), v["a"] * sum(jacks) + v["m_s"] * h_p * end["longitudinal_acceleration"]]
+    heave, pitch = np.linalg.solve(stiffness, forces)
+    assert end["heave_position"] == pytest.approx(heave, rel=1e-3)
+    assert end["pitch_angle"] == pytest.approx(pitch, rel=1e-3)
+    assert 3e-4 < end["heave_position"] < 2e-3 and abs(plain["heave_position"]) < 2e-5
+
+
+def test_with_track_change_the_whole_cars_moment_about_its_centreline_still_holds(track_change):
+    """sum over the axles of (F_z,right - F_z,left) t / 2 = m a_y h_cg + m_s g h_s phi (a_y the
+    CoG's lateral acceleration; the rolled sprung mass's weight moved sideways), to 1e-5, with the
+    track change and without."""
+    for end, _ in track_change[:2]:
+        v = track_change[2]
+        moment = ((end["load_fr"] - end["load_fl"]) * v["t_f"] + (end["load_rr"] - end["load_rl"]) * v["t_r"]) / 2
+        expected = v["m"] * end["lateral_acceleration"] * v["h_cg"] + v["m_s"] * v["g"] * v["h_s"] * end["roll_angle"]
+        assert moment == pytest.approx(expected, rel=1e-5)
