@@ -1,13 +1,16 @@
 """The hatch-turbo on the handling car's chassis (--vehicle hatch-turbo-handling, src/powerbond/vehicles/hatch_turbo_handling.yaml; issue 19's
 integration; docs/hatch-turbo-handling.md): the hatch-turbo's powertrain from the part library
-driving two combined-slip front tyres on the handling car's u, v, r, roll chassis.
+driving two combined-slip front tyres on the handling car's u, v, r chassis with the sprung mass's
+roll, heave and pitch.
 
 * launched straight (steering wheel held at 0) the car stays straight: lateral velocity, yaw rate
   and roll stay 0 (to 1e-9: the left and right halves are the same expressions, so they stay equal);
 * its 0-100 km/h time is within 5 % of the longitudinal hatch-turbo's (the same powertrain, mass,
   drag, weight split and CoG height; they may differ by the tyres' normal loads: the hatch's follow
-  its body's pitch on struts, this car's a lagged quasi-static transfer h F_ground / L; and by the
+  its body's pitch on struts, this car's its sprung mass's pitch about a pitch centre; and by the
   tyre: tyre_combined against tyre_magic, the same longitudinal curve at zero lateral slip);
+* at a steady acceleration the front axle carries the whole car's statics,
+  m g b / L - (h_cg F_ground + m_s g h_p theta) / L, F_ground = m a_x + F_drag, the nose up (squat);
 * the bond graph's power balance closes (< 1e-9 of the largest element power) and the vehicle
   energy ledger closes (the engine is the library's: fuel energy against every element's ∫ P dt);
 * the steady-state circle option settles to a steady turn with a_y = u r and the roll gradient
@@ -57,6 +60,23 @@ def test_zero_to_100_within_5_percent_of_the_longitudinal_hatch(launch):
     assert zero_to_100(launch) == pytest.approx(zero_to_100(reference), rel=0.05)
 
 
+def test_the_front_axle_unloads_by_the_whole_cars_statics_in_second_gear(model, launch):
+    """From 6.5 s to 11 s in second gear (the pitch settled since the 1-2 shift), each row's front
+    axle load against m g b / L - (h_cg F_ground + m_s g h_p theta) / L: to 1e-3; about 1000 N off
+    the front and the nose 0.7-0.8 deg up."""
+    p = model.parameter_values()
+    t = np.asarray(launch["t"])
+    rows = (t >= 6.5) & (t <= 11.0) & (np.asarray(launch["gear"]) == 2)
+    theta = np.asarray(launch["pitch_angle"])[rows]
+    statics = (p["m"] * p["g"] * p["b"] - p["h_cg"] * np.asarray(launch["ground_force"])[rows]
+               - p["m_s"] * p["g"] * p["h_p"] * theta) / p["L"]
+    front = np.asarray(launch["front_load"])[rows]
+    assert rows.sum() > 3000
+    assert np.max(np.abs(front / statics - 1)) < 1e-3
+    assert 800 < p["m"] * p["g"] * p["b"] / p["L"] - front.mean() < 1200
+    assert 0.6 < np.degrees(theta.min()) < np.degrees(theta.max()) < 0.9
+
+
 def test_power_balance_and_energy_ledger_close(model, launch):
     largest = max(np.abs(np.asarray(launch[f"{name}.power"])).max() for name in launch.element_names)
     assert largest > 1e5                                        # the engine at full power
@@ -94,13 +114,14 @@ def test_built_in_from_the_command_line():
 
 def test_the_ledger_reads_nonlinear_springs_from_the_rows_and_says_so():
     """The tyres' deflection springs have no closed-form energy: the ledger sums ∫ e dq over the
-    output rows (Ledger.sampled names them). On the circle, rows every 0.1 s read the closure as
-    -2e-3 and the warning says to take a finer --output-dt; a row at every step reads it within 1e-5."""
+    output rows (Ledger.sampled names them). On the circle, rows every 1 s (across the turn-in) read
+    the closure as 1.4e-3 and the warning says to take a finer --output-dt; a row at every step reads
+    it within 1e-5."""
     from powerbond.errors import PowerbondWarning
     from powerbond.vehicles.run import simulate_vehicle
 
     with pytest.warns(PowerbondWarning, match="read from the output rows, so a finer --output-dt"):
-        model, coarse, summary = simulate_vehicle("hatch-turbo-handling", params={"steer_mode": 1})
+        model, coarse, summary = simulate_vehicle("hatch-turbo-handling", params={"steer_mode": 1}, output_dt=1.0)
     book = ledger(model, coarse)
     assert {"deflection_rl", "deflection_rr", "tyre_fl.deflection_x"} <= set(book.sampled)
     assert "mass_u" not in book.sampled and "spring_fl" not in book.sampled     # linear: ½ p²/m, ½ k q²

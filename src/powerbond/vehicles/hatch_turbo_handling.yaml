@@ -41,6 +41,7 @@ parameters:
   m: m_s + m_u
   J_z: {value: 2250, unit: kg m^2, description: "yaw inertia, whole car (assumed)"}
   I_xs: {value: 450, unit: kg m^2, description: "sprung mass's roll inertia about its CoG (assumed)"}
+  I_ys: {value: 1870, unit: kg m^2, description: "sprung mass's pitch inertia about its CoG (assumed: the handling car's, scaled)"}
   L: 2.60        # wheelbase [m] (body_pitch.yaml)
   a: 0.40*L      # centre of gravity to front axle [m]: 60 % of the weight on the front (the hatch's s_nd 0.40)
   b: L - a       # to the rear axle [m]
@@ -53,12 +54,15 @@ parameters:
   h_cs: (m*h_cg - m_u*h_u)/m_s          # sprung CoG height [m]
   h_ra: (h_rc_f*b + h_rc_r*a)/L         # roll axis height under the CoG [m]
   h_s: h_cs - h_ra                      # sprung CoG above the roll axis [m]
+  h_pc: 0.10     # pitch centre height (the handling car's) [m]
+  h_p: h_cs - h_pc                      # sprung CoG above the pitch axis [m]
   m_sf: m_s*b/L
   m_sr: m_s*a/L
   m_uf: m_u*b/L
   m_ur: m_u*a/L
   I_x: I_xs + m_s*h_s**2
   J_roll: I_xs + m_s*m_u/m*h_s**2
+  J_pitch: I_ys + m_s*m_u/m*h_p**2
   g: 9.81
   k_f: {value: 59000, unit: N/m, description: "front spring rate, at the spring"}
   k_r: {value: 30000, unit: N/m, description: "rear spring rate"}
@@ -118,8 +122,7 @@ parameters:
   t_ramp: 0.5      # [s] its half-cosine rise
   u_circle: 14.0   # speed held in the circle [m/s] (50 km/h, first gear)
   k_circle: 0.5    # the throttle's P gain [s/m]
-  tau_x: 0.05      # the longitudinal load transfer's lag [s] (for the pitch mode the chassis has not)
-  tau_y: 0.01      # the lateral geometric and unsprung transfer's lag [s] (breaks the algebraic loop)
+  tau_y: 0.01      # the geometric and unsprung transfers' lag [s] (breaks the algebraic loop)
 tables:
   camber_f: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [3.6, 1.9, 1.0, -1.0, -2.05, -4.4]}
   camber_r: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [2.5, 1.35, 0.7, -0.7, -1.45, -3.1]}
@@ -152,6 +155,7 @@ signals:
   circle_throttle: "(1 if t >= driver.t_launch else 0)*clamp(k_circle*(u_circle - speed), 0, 1)"
   yaw_rate: yaw.f
   speed: forward.f
+  base_speed: base.f                                   # u, the base (the pitch axis) [m/s]
   lateral_speed: axis.f
   cg_lateral_speed: lateral.f
   roll_rate: roll.f
@@ -164,9 +168,17 @@ signals:
   transfer_r_now: (m_sr*sprung_acceleration*h_rc_r + m_ur*base_acceleration*h_u)/t_r
   transfer_f: {der: (transfer_f_now - transfer_f)/tau_y}     # lagged: no algebraic loop with the tyres
   transfer_r: {der: (transfer_r_now - transfer_r)/tau_y}
-  ground_force: mass_u.e - m*yaw_rate*cg_lateral_speed + drag.e      # m a_x + F_drag [N]
+  ground_force: mass_u.e - m*yaw_rate*cg_lateral_speed + drag.e      # the ground's on the base: m a_x + F_drag [N]
   longitudinal_acceleration: (ground_force - drag.e)/m              # a_x [m/s^2]
-  pitch_transfer: {der: (h_cg*ground_force/(2*L) - pitch_transfer)/tau_x}   # per wheel, off the front [N]: lagged
+  pitch_rate: pitch.f                                               # theta' (nose up > 0) [rad/s]
+  pitch_angle: {der: pitch_rate}                                    # theta [rad]
+  heave_rate: heave.f                                               # z' of the sprung CoG [m/s]
+  heave_position: {der: heave_rate}                                 # z [m]
+  pitch_acceleration: pitch_inertia.e/J_pitch
+  base_ground_acceleration: ground_force/m + m_s*h_p/m*pitch_acceleration   # the base's, of the ground force alone
+  sprung_ground_acceleration: base_ground_acceleration - h_p*pitch_acceleration
+  pitch_transfer_now: (m_s*sprung_ground_acceleration*h_pc + m_u*base_ground_acceleration*h_u)/(2*L)
+  pitch_transfer: {der: (pitch_transfer_now - pitch_transfer)/tau_y}   # per wheel, off the front [N]: lagged
   travel_fl: spring_fl.q/MR_f
   travel_fr: spring_fr.q/MR_f
   travel_rl: spring_rl.q/MR_r
@@ -189,8 +201,8 @@ signals:
   slip_rr: deflection_rr.q/sigma - c_gamma*lean_rr
   mu_rl: D*(1 + p_dz*(load_rl - F_z0_r)/F_z0_r)
   mu_rr: D*(1 + p_dz*(load_rr - F_z0_r)/F_z0_r)
-  rolling_speed_rl: abs(cos(delta_rl)*(speed - (t_r/2)*yaw_rate) + sin(delta_rl)*(lateral_speed - b*yaw_rate))
-  rolling_speed_rr: abs(cos(delta_rr)*(speed + (t_r/2)*yaw_rate) + sin(delta_rr)*(lateral_speed - b*yaw_rate))
+  rolling_speed_rl: abs(cos(delta_rl)*(base_speed - (t_r/2)*yaw_rate) + sin(delta_rl)*(lateral_speed - b*yaw_rate))
+  rolling_speed_rr: abs(cos(delta_rr)*(base_speed + (t_r/2)*yaw_rate) + sin(delta_rr)*(lateral_speed - b*yaw_rate))
   front_lateral_force: "-cos(delta_fl)*tyre_fl.F_y - cos(delta_fr)*tyre_fr.F_y - sin(delta_fl)*tyre_fl.F_x - sin(delta_fr)*tyre_fr.F_x"
   rear_lateral_force: -(cos(delta_rl)*deflection_rl.e + cos(delta_rr)*deflection_rr.e)
 submodels:
@@ -225,28 +237,49 @@ elements:
   rolling_resistance: {type: R, effort: "C_rr*(load_rl + load_rr)*tanh(f/v_rr)"}   # the rear tyres'
   roll_lever: {type: TF, ratio: m_s*h_s/m}
   sink:     {type: MTF, ratio: -h_s*roll_angle}
+  base_sum: {type: '0'}                  # u = U + (m_s h_p / m) theta'
+  base:     {type: '1'}                  # u: where the tyres push
+  pitch:    {type: '1'}                  # theta'
+  heave:    {type: '1'}                  # z'
+  pitch_inertia: {type: I, inertia: J_pitch}
+  heave_mass: {type: I, inertia: m_s}
+  pitch_lever: {type: TF, ratio: m_s*h_p/m}
+  pitch_sink: {type: MTF, ratio: -h_p*pitch_angle}
+  height_sum: {type: '0'}
   height:   {type: '1'}
   weight:   {type: Se, effort: -m_s*g}
   # corners: roll -> wheel travel -> spring travel (motion ratio) -> spring, damper
   lever_fl: {type: TF, ratio: -t_f/2}
+  heave_fl: {type: TF, ratio: -1}
+  pitch_fl: {type: TF, ratio: -a}
+  corner_fl: {type: '0'}
   travel_fl_j: {type: '1'}
   mr_fl:    {type: TF, ratio: MR_f}
   strut_fl: {type: '1'}
   spring_fl: {type: C, stiffness: k_f}
   damper_fl: {type: R, resistance: c_f}
   lever_fr: {type: TF, ratio: t_f/2}
+  heave_fr: {type: TF, ratio: -1}
+  pitch_fr: {type: TF, ratio: -a}
+  corner_fr: {type: '0'}
   travel_fr_j: {type: '1'}
   mr_fr:    {type: TF, ratio: MR_f}
   strut_fr: {type: '1'}
   spring_fr: {type: C, stiffness: k_f}
   damper_fr: {type: R, resistance: c_f}
   lever_rl: {type: TF, ratio: -t_r/2}
+  heave_rl: {type: TF, ratio: -1}
+  pitch_rl: {type: TF, ratio: b}
+  corner_rl: {type: '0'}
   travel_rl_j: {type: '1'}
   mr_rl:    {type: TF, ratio: MR_r}
   strut_rl: {type: '1'}
   spring_rl: {type: C, stiffness: k_r}
   damper_rl: {type: R, resistance: c_r}
   lever_rr: {type: TF, ratio: t_r/2}
+  heave_rr: {type: TF, ratio: -1}
+  pitch_rr: {type: TF, ratio: b}
+  corner_rr: {type: '0'}
   travel_rr_j: {type: '1'}
   mr_rr:    {type: TF, ratio: MR_r}
   strut_rr: {type: '1'}
@@ -320,34 +353,63 @@ bonds:
   - [forward, turning]
   - [turning, lateral]
   - [forward, drag]
-  - [forward, rolling_resistance]
+  - [base, rolling_resistance]
+  - [forward, base_sum]
+  - [pitch, pitch_lever]
+  - [pitch_lever, base_sum]
+  - [base_sum, base]
+  - [pitch, pitch_inertia]
+  - [heave, heave_mass]
+  - [pitch, pitch_sink]
+  - [pitch_sink, height_sum]
   - [lateral, axis_sum]
   - [roll, roll_lever]
   - [roll_lever, axis_sum]
   - [axis_sum, axis]
   - [roll, sink]
-  - [sink, height]
+  - [sink, height_sum]
+  - [height_sum, height]
   - [weight, height]
   - [roll, lever_fl]
-  - [lever_fl, travel_fl_j]
+  - [lever_fl, corner_fl]
+  - [heave, heave_fl]
+  - [heave_fl, corner_fl]
+  - [pitch, pitch_fl]
+  - [pitch_fl, corner_fl]
+  - [corner_fl, travel_fl_j]
   - [travel_fl_j, mr_fl]
   - [mr_fl, strut_fl]
   - [strut_fl, spring_fl]
   - [strut_fl, damper_fl]
   - [roll, lever_fr]
-  - [lever_fr, travel_fr_j]
+  - [lever_fr, corner_fr]
+  - [heave, heave_fr]
+  - [heave_fr, corner_fr]
+  - [pitch, pitch_fr]
+  - [pitch_fr, corner_fr]
+  - [corner_fr, travel_fr_j]
   - [travel_fr_j, mr_fr]
   - [mr_fr, strut_fr]
   - [strut_fr, spring_fr]
   - [strut_fr, damper_fr]
   - [roll, lever_rl]
-  - [lever_rl, travel_rl_j]
+  - [lever_rl, corner_rl]
+  - [heave, heave_rl]
+  - [heave_rl, corner_rl]
+  - [pitch, pitch_rl]
+  - [pitch_rl, corner_rl]
+  - [corner_rl, travel_rl_j]
   - [travel_rl_j, mr_rl]
   - [mr_rl, strut_rl]
   - [strut_rl, spring_rl]
   - [strut_rl, damper_rl]
   - [roll, lever_rr]
-  - [lever_rr, travel_rr_j]
+  - [lever_rr, corner_rr]
+  - [heave, heave_rr]
+  - [heave_rr, corner_rr]
+  - [pitch, pitch_rr]
+  - [pitch_rr, corner_rr]
+  - [corner_rr, travel_rr_j]
   - [travel_rr_j, mr_rr]
   - [mr_rr, strut_rr]
   - [strut_rr, spring_rr]
@@ -369,14 +431,14 @@ bonds:
   - [steer, steer_inertia]
   - [steer, steer_damping]
   # front left tyre
-  - [forward, long_u_fl]
+  - [base, long_u_fl]
   - [long_u_fl, along_fl]
   - [axis, long_v_fl]
   - [long_v_fl, along_fl]
   - [yaw, long_r_fl]
   - [long_r_fl, along_fl]
   - [along_fl, tyre_fl.road]
-  - [forward, steer_u_fl]
+  - [base, steer_u_fl]
   - [steer_u_fl, contact_fl]
   - [axis, steer_v_fl]
   - [steer_v_fl, contact_fl]
@@ -387,14 +449,14 @@ bonds:
   - [contact_fl, tyre_fl.side]
   - [tyre_fl.hub, hold_fl]
   # front right tyre
-  - [forward, long_u_fr]
+  - [base, long_u_fr]
   - [long_u_fr, along_fr]
   - [axis, long_v_fr]
   - [long_v_fr, along_fr]
   - [yaw, long_r_fr]
   - [long_r_fr, along_fr]
   - [along_fr, tyre_fr.road]
-  - [forward, steer_u_fr]
+  - [base, steer_u_fr]
   - [steer_u_fr, contact_fr]
   - [axis, steer_v_fr]
   - [steer_v_fr, contact_fr]
@@ -405,7 +467,7 @@ bonds:
   - [contact_fr, tyre_fr.side]
   - [tyre_fr.hub, hold_fr]
   # rear tyres
-  - [forward, steer_u_rl]
+  - [base, steer_u_rl]
   - [steer_u_rl, contact_rl]
   - [axis, steer_v_rl]
   - [steer_v_rl, contact_rl]
@@ -413,7 +475,7 @@ bonds:
   - [steer_r_rl, contact_rl]
   - [contact_rl, deflection_rl]
   - [contact_rl, sliding_rl]
-  - [forward, steer_u_rr]
+  - [base, steer_u_rr]
   - [steer_u_rr, contact_rr]
   - [axis, steer_v_rr]
   - [steer_v_rr, contact_rr]
