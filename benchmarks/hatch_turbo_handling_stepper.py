@@ -78,7 +78,7 @@ def main(argv=None) -> int:
         text = ("# Benchmarks: hatch-turbo on the handling chassis in a simulator's loop\n\n"
                 + generated_by("python benchmarks/hatch_turbo_handling_stepper.py") + "\n\n"
                 "`--vehicle hatch-turbo-handling` (src/powerbond/vehicles/hatch_turbo_handling.yaml: the hatch-turbo's powertrain on the handling car's chassis: u, v, r, "
-                "roll, combined-slip front tyres; docs/hatch-turbo-handling.md) and the longitudinal `hatch-turbo` "
+                "roll, heave and pitch, combined-slip front tyres; docs/hatch-turbo-handling.md) and the longitudinal `hatch-turbo` "
                 "(`powerbond/vehicles/hatch_turbo.yaml`) over seed 002's launch test, 40 s, straight: idling to 2 s, then "
                 "the clutch in at full throttle through the gears. Each method steps each car at 1.25 ms, one step a "
                 "host step, in the stepper and in one whole-run C call (`model.simulate`, set-up included) measured "

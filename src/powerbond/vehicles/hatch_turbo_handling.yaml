@@ -10,17 +10,20 @@
 # ratios), its side port the handling car's contact-patch lateral velocity (with the steer axis's
 # trail), its hub held by a zero-flow source (no wheel hop: the chassis gives normal_load).
 # The chassis is examples/handling_car.yaml's, copied: forward and lateral velocities u, v, yaw r,
-# the sprung mass's roll phi about the roll axis, corner springs and dampers through motion ratios,
-# anti-roll bars, camber over wheel travel, the steering rack with its compliant column; the rear
-# tyres are its lateral-only magic-formula tyres (free-rolling: no longitudinal slip), their rolling
-# resistance on u. What differs from the handling car: the mass and its distribution are the hatch's
-# (1400 kg, 60 % front, body_pitch.yaml's L 2.60 m and h 0.55 m), the speed controller's force is
-# gone (the tyres drive u), the hatch's drag acts on u, the non-driven wheels' inertia J_nd / r_w^2
-# is on u (m_eq), and the normal loads carry the longitudinal load transfer as well as the lateral:
-#   F_z = static -+ h_cg F_ground / (2 L) + (the handling car's lateral terms),  F_ground = m a_x + F_drag
-# (- front, + rear), F_ground the horizontal ground force from the inertia's effort: an algebraic
-# loop with the tyres' forces, solved at run time like the handling car's lateral one. Quasi-static:
-# no pitch DOF (the hatch's body_pitch.yaml pitches on struts, so its front load lags).
+# the sprung mass's roll phi about the roll axis and its heave z and pitch theta about the pitch
+# centre (the base u = U + (m_s h_p / m) theta' where the tyres push, U the whole car's CoG), corner
+# springs and dampers through motion ratios, anti-roll bars, camber over wheel travel, the steering
+# rack with its compliant column; the rear tyres are its lateral-only magic-formula tyres
+# (free-rolling: no longitudinal slip), their rolling resistance on u. Not copied: the track change
+# tables. What differs from the handling car: the mass and its distribution are the hatch's (1400 kg,
+# 60 % front, body_pitch.yaml's L 2.60 m and h 0.55 m), the speed controller's force is gone (the
+# tyres drive u), the hatch's drag acts on U (at the CoG: it pitches nothing about it), the
+# non-driven wheels' inertia J_nd / r_w^2 is on U (m_eq), and the longitudinal geometric and
+# unsprung transfer takes the accelerations of the ground's force alone,
+#   a_ux = F_ground / m + (m_s h_p / m) theta'',  a_sx = a_ux - h_p theta'',  F_ground = m a_x + F_drag
+# (the ground force from the inertia's effort), so that the drag moves no load. Both geometric
+# transfers (lateral and longitudinal) are lagged by tau_y: an algebraic loop with the tyres'
+# forces otherwise.
 # Camber: tyre_combined's slip is alpha' + c_gamma gamma, the handling car's q/sigma - c_gamma lean,
 # so each front tyre's camber signal is -lean. Front tyres: the handling car's front lateral B 9,
 # C 1.3, E 0 (tyre_combined's C_y), no load sensitivity (tyre_combined's mu is a parameter); the
