@@ -44,14 +44,17 @@ def test_the_engine_block_mounts_carry_the_whole_units_reaction_at_a_cruise(spee
     At a steady cruise the engine and gearbox as one free body: its mounts carry the torque it drives
     out through the final drive's pinion (the drag there plus the shafts' torque over R_FD) and the
     reactions the model takes to ground instead of the case (the gearbox's input and output drags).
-    Without the engine's reaction the mounts would carry the gear set's alone (about 0 in 3rd)."""
+    Without the engine's reaction the mounts would carry the gear set's alone (about 0 in 3rd).
+    In 3rd the driveline limit-cycles through the final drive's backlash (the half shafts' torque
+    swings by about 330 N m peak to peak, at RK4 1 ms as at ROS2 5 ms), so the balance is a mean
+    over the last 30 s."""
     t = np.array([0, 2, 30, 90])
     v = np.array([0, 0, speed, speed])
     grid = np.arange(0, 90.001, 0.1)
     model, result, _ = simulate_vehicle("sedan-planetary", Cycle("cruise", grid, np.interp(grid, t, v)),
                                         energy=False, output_dt=0.05)
     time = np.asarray(result.t)
-    last = time > 80
+    last = time > 60
     assert np.all(np.asarray(result["gear"])[last] == gear)
     out = (np.asarray(result["final_drive.drag.e"]) + np.asarray(result["half_shaft_torque"])
            / model.parameter_values()["final_drive.R_FD"])

@@ -40,7 +40,7 @@ ROS2_GAMMA = 1.7071067811865475
 #: Steps one LU of ROS2's W serves (PB_ROS2_REUSE).
 ROS2_REUSE = 4
 #: ROS2's split test (PB_ROS2_SPLITS, PB_ROS2_SPLIT_RTOL, PB_ROS2_SPLIT_ATOL in runtime.c).
-ROS2_SPLITS, ROS2_SPLIT_RTOL, ROS2_SPLIT_ATOL = 4, 0.02, 1e-9
+ROS2_SPLITS, ROS2_SPLIT_RTOL, ROS2_SPLIT_ATOL = 6, 0.02, 1e-9
 
 
 def _finite(x) -> bool:
@@ -186,8 +186,8 @@ def _ros2_once(mod, ta, tb, x, p, work, held):
         return s, x, True
     gh = ROS2_GAMMA * h
     ft = [gh * (float(b) - float(a)) / (hi - lo) if hi > lo else 0.0 for a, b in zip(f[:n], fb[:n])]
-    if not abs(h - held.h) <= 1e-14 * _fmax(1.0, abs(tb)) or held.age >= ROS2_REUSE:  # runtime.c: the rounding of the times
-        held.h = 0.0
+    if held.lu is None or not abs(h - held.h) <= 1e-14 * _fmax(1.0, abs(tb)) or held.age >= ROS2_REUSE:  # runtime.c
+        held.drop()
         J, s = mod.jac_array(lo, x, p, work)
         if s:
             return s, x, True

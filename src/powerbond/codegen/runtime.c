@@ -400,7 +400,7 @@ static int pb_finite_state(const double *x) {
  * pb_advance forces the halvings of a step's first try on its event location's trial steps and on
  * the step to the crossing, so that the state is a continuous function of the step's end there.
  * Split steps hold no LU from before and leave none. x is overwritten only on success. */
-#define PB_ROS2_SPLITS 4
+#define PB_ROS2_SPLITS 6
 #define PB_ROS2_SPLIT_RTOL 0.02
 #define PB_ROS2_SPLIT_ATOL 1e-9
 static int pb_ros2_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv, int *smooth);
@@ -451,8 +451,9 @@ static int pb_ros2_once(double ta, double tb, double *x, const double *p, double
     for (int i = 0; i < PB_NXF; ++i) k4[i] = hi > lo ? gh * (k4[i] - k1[i]) / (hi - lo) : 0.0; /* gamma h df/dt */
     /* the held LU serves a step of the same length to the rounding of the times only: the trial steps
      * of an event's location, a hair apart, each take their own W (a W of a neighbour's length made
-     * the located state differ from the bracket's by 1e-6 of a step's change) */
-    if (!(fabs(h - held[0]) <= 1e-14 * fmax(1.0, fabs(tb))) || held[1] >= PB_ROS2_REUSE) {
+     * the located state differ from the bracket's by 1e-6 of a step's change); none held (0), a new
+     * one, however short the step (a trial step's sixth halving can be shorter than that rounding) */
+    if (!(held[0] > 0.0) || !(fabs(h - held[0]) <= 1e-14 * fmax(1.0, fabs(tb))) || held[1] >= PB_ROS2_REUSE) {
         held[0] = 0.0;
         if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
         if ((rc = pb_w_lu(gh, A, piv))) return rc;
