@@ -1,7 +1,7 @@
 """sedan-planetary (seed 003's parts on the sedan: docs/sedan-planetary.md) against the plain sedan over
 UDDS, in one process, each with its default method and step: wall time (loading included, the models
-compiled before), events, fuel and the largest speed error; sedan-planetary again at half its step,
-to show what the step costs in fuel. Issue 20's goal: within 3x the sedan's time.
+compiled before), events, fuel and the largest speed error; sedan-planetary again at half and at
+twice its step, to show what the step costs in fuel and in time. Issue 20's goal: within 3x the sedan's time.
 
     python benchmarks/sedan_planetary_udds.py        (writes docs/benchmarks-sedan-planetary.md)
 """
@@ -53,7 +53,8 @@ def main() -> None:
         sedan = measure("sedan", cycle=cycle, repeats=options.repeats)
         planetary = measure("sedan-planetary", cycle=cycle, repeats=1)
         half = measure("sedan-planetary", cycle=cycle, repeats=1, dt=planetary["step"] / 2)
-        rows += [(label, sedan, sedan), (label, planetary, sedan), (label, half, sedan)]
+        double = measure("sedan-planetary", cycle=cycle, repeats=1, dt=planetary["step"] * 2)
+        rows += [(label, sedan, sedan), (label, planetary, sedan), (label, half, sedan), (label, double, sedan)]
     lines = [
         "# Benchmark: sedan-planetary over UDDS against the sedan", "",
         generated_by("python benchmarks/sedan_planetary_udds.py") + " One process; each vehicle compiled "
