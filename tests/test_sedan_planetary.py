@@ -28,6 +28,18 @@ def test_sedan_planetary_is_built_in_and_follows_a_piece_of_udds():
     assert abs(summary.energy_closure) < 1e-3
 
 
+def test_the_whole_udds_at_ros2_10_ms_passes_the_clutches_stribeck_mode():
+    """ROS2 at twice the vehicle's step over the whole UDDS. An engaging clutch's Stribeck curve gives
+    the car a growing mode (+1094 1/s in the 1-2 upshift at 23.86 s), so W = I - gamma h J is singular
+    at a step of 0.54 ms: with four halvings of 10 ms at most (0.625 ms) the run blew up there
+    (docs/conventions.md §8). It follows the trace within 0.6 m/s and closes its energy ledger to 1e-3."""
+    _, result, summary = simulate_vehicle("sedan-planetary", "udds", method="ros2", dt=0.01)
+    assert result.success and result.t[-1] == pytest.approx(load_cycle("udds").duration)
+    assert summary.max_speed_error_mps < 0.6
+    assert abs(summary.energy_closure) < 1e-3
+
+
+
 def test_energy_ledger_closes_over_a_tip_in_and_tip_out():
     model, result, summary = simulate_vehicle("sedan-planetary", tip_in_trace(), output_dt=0.01)
     gear = np.asarray(result["gear"])
