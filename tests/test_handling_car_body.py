@@ -1,6 +1,6 @@
 """The handling car's heave and pitch and its links' track change (examples/handling_car.yaml,
-docs/handling.md "Heave and pitch", "Track change"): the sprung mass's six degrees of freedom with the planar motion, against hand derivations
-written here:
+docs/handling.md "Heave and pitch", "Track change"): the sprung mass's six degrees of freedom with
+the planar motion, against hand derivations written here:
 
 * the heave and pitch modes from the 2 x 2 mass, damping and stiffness matrices of the sprung mass
   on its four wheel rates, M = diag(m_s, J_pitch), K = sum_i k_w,i [1, x_i]^T [1, x_i] less
