@@ -8,7 +8,7 @@ Between consecutive stops ``ta < tb``: ``n = ceil(len/dt - 1e-9)`` equal steps; 
 * ROS2: ``W k1 = f(a, x) + gamma h f_t``, ``W k2 = f(b, x + h k1) - 2 k1 - gamma h f_t``,
   ``x+ = x + h (3/2 k1 + 1/2 k2)``, ``f_t = (f(b, x) - f(a, x)) / h``, ``W = I - gamma h J(a, x)``
   held over steps, ``gamma = 1 + 1/sqrt(2)``; the quadratures by the trapezoid of ``f`` at the
-  step's ends; a step taken as 2^d equal steps, d the fewest halvings (to four) whose every step has
+  step's ends; a step taken as 2^d equal steps, d the fewest halvings (to six) whose every step has
   ``|x+ - (x + h k1)| <= |h k1|/2 + 0.02 max(|x|, scale) + 1e-9`` in each state (``pb_ros2``), the
   d of a step's first try held over its event location;
 * mixed (seed 002): ``(I - h J_SS) k_S = f_S``, ``k_N = f_N``, ``x+ = x + h k``, S the states with
