@@ -155,3 +155,34 @@ def test_roll_steer_from_the_toe_tables_adds_the_bicycle_models_understeer(model
     roll_steer = -(eps_f - eps_r) * gradient
     assert roll_steer > 0.2 * plain > 0
     assert toed - plain == pytest.approx(roll_steer, rel=1e-2)
+
+
+def test_track_change_on_the_circle_rolls_less_and_the_whole_cars_moment_still_holds(model):
+    """The handling car's track change on the hatch (front roll centre 8 cm higher: a constant slope
+    s = 2 dh / t_f of the table track_f): over 10-12 s of the circle the roll angle is
+    (m_s a_y h_s - dh F_yf) / (K_phi - m_s g h_s) to 1e-2 (a_y = u r), about 11 % less than without,
+    the body is jacked up, and sum (F_z,right - F_z,left) t / 2 = m a_y h_cg + m_s g h_s phi to 1e-5
+    with the track change and without."""
+    from powerbond.graph import Table
+
+    p = model.parameter_values({"steer_mode": 1})
+    raised = 0.08
+    slope = 2 * raised / p["t_f"]
+    ends = []
+    for tables in (None, {"track_f": Table.of("track_f", (-0.08, 0.08), (-0.08 * slope, 0.08 * slope))}):
+        result = model.simulate(12.0, method="rk4", dt=DT, output_dt=0.05, params={"steer_mode": 1}, tables=tables)
+        late = np.asarray(result["t"]) >= 10.0
+        end = {name: np.asarray(result[name])[late].mean() for name in
+               ("roll_angle", "heave_position", "lateral_acceleration", "speed", "yaw_rate", "front_lateral_force",
+                "load_fl", "load_fr", "load_rl", "load_rr")}
+        moment = ((end["load_fr"] - end["load_fl"]) * p["t_f"] + (end["load_rr"] - end["load_rl"]) * p["t_r"]) / 2
+        statics = p["m"] * end["lateral_acceleration"] * p["h_cg"] + p["m_s"] * p["g"] * p["h_s"] * end["roll_angle"]
+        assert moment == pytest.approx(statics, rel=1e-5)
+        ends.append(end)
+    plain, changed = ends
+    net = p["K_phi_f"] + p["K_phi_r"] - p["m_s"] * p["g"] * p["h_s"]
+    a_y = changed["speed"] * changed["yaw_rate"]
+    expected = (p["m_s"] * a_y * p["h_s"] - raised * changed["front_lateral_force"]) / net
+    assert changed["roll_angle"] == pytest.approx(expected, rel=1e-2)
+    assert 0.85 < changed["roll_angle"] / plain["roll_angle"] < 0.95
+    assert changed["heave_position"] > 2e-4 > abs(plain["heave_position"])

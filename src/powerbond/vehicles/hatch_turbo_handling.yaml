@@ -14,8 +14,9 @@
 # centre (the base u = U + (m_s h_p / m) theta' where the tyres push, U the whole car's CoG), corner
 # springs and dampers through motion ratios, anti-roll bars, camber over wheel travel, the steering
 # rack with its compliant column; the rear tyres are its lateral-only magic-formula tyres
-# (free-rolling: no longitudinal slip), their rolling resistance on u. Not copied: the track change
-# tables. What differs from the handling car: the mass and its distribution are the hatch's (1400 kg,
+# (free-rolling: no longitudinal slip), their rolling resistance on u, and the track change tables
+# (the links' scrub and jacking; the front tyres' F_y is tyre_combined's effort at its side port).
+# What differs from the handling car: the mass and its distribution are the hatch's (1400 kg,
 # 60 % front, body_pitch.yaml's L 2.60 m and h 0.55 m), the speed controller's force is gone (the
 # tyres drive u), the hatch's drag acts on U (at the CoG: it pitches nothing about it), the
 # non-driven wheels' inertia J_nd / r_w^2 is on U (m_eq), and the longitudinal geometric and
@@ -131,6 +132,8 @@ tables:
   camber_r: {x: [-0.08, -0.04, -0.02, 0.02, 0.04, 0.08], values: [2.5, 1.35, 0.7, -0.7, -1.45, -3.1]}
   toe_f: {x: [-0.08, 0.08], values: [0, 0]}   # toe-in [deg] over travel [m]: none (the handling car's)
   toe_r: {x: [-0.08, 0.08], values: [0, 0]}
+  track_f: {x: [-0.08, 0.08], values: [0, 0]}   # track change beyond the roll centre's [m] over travel [m]: none (the handling car's)
+  track_r: {x: [-0.08, 0.08], values: [0, 0]}
 signals:
   # what the vehicle command reports (sedan_manual.yaml's names)
   vehicle_speed: forward.f
@@ -183,13 +186,17 @@ signals:
   pitch_transfer_now: (m_s*sprung_ground_acceleration*h_pc + m_u*base_ground_acceleration*h_u)/(2*L)
   pitch_transfer: {der: (pitch_transfer_now - pitch_transfer)/tau_y}   # per wheel, off the front [N]: lagged
   travel_fl: spring_fl.q/MR_f
+  scrub_fl: (track_f(travel_fl + 1e-4) - track_f(travel_fl - 1e-4))/2e-4
   travel_fr: spring_fr.q/MR_f
+  scrub_fr: (track_f(travel_fr + 1e-4) - track_f(travel_fr - 1e-4))/2e-4
   travel_rl: spring_rl.q/MR_r
+  scrub_rl: (track_r(travel_rl + 1e-4) - track_r(travel_rl - 1e-4))/2e-4
   travel_rr: spring_rr.q/MR_r
-  wheel_force_fl: MR_f*(spring_fl.e + damper_fl.e) - g_f*bar_f.e
-  wheel_force_fr: MR_f*(spring_fr.e + damper_fr.e) + g_f*bar_f.e
-  wheel_force_rl: MR_r*(spring_rl.e + damper_rl.e) - g_r*bar_r.e
-  wheel_force_rr: MR_r*(spring_rr.e + damper_rr.e) + g_r*bar_r.e
+  scrub_rr: (track_r(travel_rr + 1e-4) - track_r(travel_rr - 1e-4))/2e-4
+  wheel_force_fl: cos(delta_fl)*scrub_fl*tyre_fl.F_y + MR_f*(spring_fl.e + damper_fl.e) - g_f*bar_f.e
+  wheel_force_fr: -cos(delta_fr)*scrub_fr*tyre_fr.F_y + MR_f*(spring_fr.e + damper_fr.e) + g_f*bar_f.e
+  wheel_force_rl: cos(delta_rl)*scrub_rl*deflection_rl.e + MR_r*(spring_rl.e + damper_rl.e) - g_r*bar_r.e
+  wheel_force_rr: -cos(delta_rr)*scrub_rr*deflection_rr.e + MR_r*(spring_rr.e + damper_rr.e) + g_r*bar_r.e
   load_fl: max(F_zs_f - pitch_transfer + wheel_force_fl - transfer_f, 0)
   load_fr: max(F_zs_f - pitch_transfer + wheel_force_fr + transfer_f, 0)
   load_rl: max(F_zs_r + pitch_transfer + wheel_force_rl - transfer_r, 0)
@@ -316,6 +323,7 @@ elements:
   steer_v_fl: {type: MTF, ratio: cos(delta_fl)}
   steer_r_fl: {type: MTF, ratio: a*cos(delta_fl) + (t_f/2)*sin(delta_fl)}
   contact_fl: {type: '0'}                # the contact patch's lateral velocity; F_y
+  scrub_mtf_fl: {type: MTF, ratio: cos(delta_fl)*scrub_fl}   # travel -> the patch's outward scrub
   hold_fl:   {type: Sf, flow: 0}         # no wheel hop: the hub held
   long_u_fr: {type: MTF, ratio: cos(delta_fr)}
   long_v_fr: {type: MTF, ratio: sin(delta_fr)}
@@ -325,18 +333,21 @@ elements:
   steer_v_fr: {type: MTF, ratio: cos(delta_fr)}
   steer_r_fr: {type: MTF, ratio: a*cos(delta_fr) - (t_f/2)*sin(delta_fr)}
   contact_fr: {type: '0'}
+  scrub_mtf_fr: {type: MTF, ratio: -cos(delta_fr)*scrub_fr}
   hold_fr:   {type: Sf, flow: 0}
   # rear tyres (the handling car's, lateral only: free-rolling), each in its own axes (its toe)
   steer_u_rl: {type: MTF, ratio: -sin(delta_rl)}
   steer_v_rl: {type: MTF, ratio: cos(delta_rl)}
   steer_r_rl: {type: MTF, ratio: -b*cos(delta_rl) + (t_r/2)*sin(delta_rl)}
   contact_rl: {type: '0'}
+  scrub_mtf_rl: {type: MTF, ratio: cos(delta_rl)*scrub_rl}
   deflection_rl: {type: C, effort: "load_rl*mu_rl*sin(C*atan(B_r*slip_rl - E*(B_r*slip_rl - atan(B_r*slip_rl))))"}
   sliding_rl: {type: R, flow: "rolling_speed_rl*deflection_rl.q/sigma"}
   steer_u_rr: {type: MTF, ratio: -sin(delta_rr)}
   steer_v_rr: {type: MTF, ratio: cos(delta_rr)}
   steer_r_rr: {type: MTF, ratio: -b*cos(delta_rr) - (t_r/2)*sin(delta_rr)}
   contact_rr: {type: '0'}
+  scrub_mtf_rr: {type: MTF, ratio: -cos(delta_rr)*scrub_rr}
   deflection_rr: {type: C, effort: "load_rr*mu_rr*sin(C*atan(B_r*slip_rr - E*(B_r*slip_rr - atan(B_r*slip_rr))))"}
   sliding_rr: {type: R, flow: "rolling_speed_rr*deflection_rr.q/sigma"}
 bonds:
@@ -447,6 +458,8 @@ bonds:
   - [steer_v_fl, contact_fl]
   - [yaw, steer_r_fl]
   - [steer_r_fl, contact_fl]
+  - [travel_fl_j, scrub_mtf_fl]
+  - [scrub_mtf_fl, contact_fl]
   - [steer, trail_fl]
   - [trail_fl, contact_fl]
   - [contact_fl, tyre_fl.side]
@@ -465,6 +478,8 @@ bonds:
   - [steer_v_fr, contact_fr]
   - [yaw, steer_r_fr]
   - [steer_r_fr, contact_fr]
+  - [travel_fr_j, scrub_mtf_fr]
+  - [scrub_mtf_fr, contact_fr]
   - [steer, trail_fr]
   - [trail_fr, contact_fr]
   - [contact_fr, tyre_fr.side]
@@ -476,6 +491,8 @@ bonds:
   - [steer_v_rl, contact_rl]
   - [yaw, steer_r_rl]
   - [steer_r_rl, contact_rl]
+  - [travel_rl_j, scrub_mtf_rl]
+  - [scrub_mtf_rl, contact_rl]
   - [contact_rl, deflection_rl]
   - [contact_rl, sliding_rl]
   - [base, steer_u_rr]
@@ -484,6 +501,8 @@ bonds:
   - [steer_v_rr, contact_rr]
   - [yaw, steer_r_rr]
   - [steer_r_rr, contact_rr]
+  - [travel_rr_j, scrub_mtf_rr]
+  - [scrub_mtf_rr, contact_rr]
   - [contact_rr, deflection_rr]
   - [contact_rr, sliding_rr]
 simulation: {t_end: 40, method: rk4, dt: 0.00125, output_dt: 0.01}
