@@ -135,7 +135,7 @@ class CSourceWriter:
         return self._function("pb_jacobian_impl", "J", body)
 
     def _jacobian_step(self, step: JacobianStep) -> list[str]:
-        """An assignment, or a block's slopes: the LU of its ∂r/∂u (regularised as pb_newton_linear's)
+        """An assignment, or a block's slopes: the LU of its ∂r/∂u (pb_lu_scaled, as pb_newton_linear's)
         and one solve per state it reads (BlockSensitivity)."""
         names, pr = self.layout.names, self.printer
         if isinstance(step, Assign):
@@ -146,9 +146,7 @@ class CSourceWriter:
                  "    {",
                  f"        double A[{m * m}] = {{{', '.join(pr.expr(e) for row in step.matrix for e in row)}}};",
                  f"        int piv[{m}];",
-                 "        double scale = 0.0;",
-                 f"        for (int i = 0; i < {m * m}; ++i) if (fabs(A[i]) > scale) scale = fabs(A[i]);",
-                 f"        pb_lu({m}, A, piv, 1e-13 * (scale > 0.0 ? scale : 1.0));"]
+                 f"        pb_lu_scaled({m}, A, piv);"]
         for slopes, targets in zip(step.slopes, step.targets):
             lines += [f"        {{ double b[{m}] = {{{', '.join(pr.expr(e) for e in slopes)}}}; pb_lu_solve({m}, A, piv, b); "
                       + " ".join(f"{names[s]} = -b[{a}];" for a, s in enumerate(targets)) + " }"]

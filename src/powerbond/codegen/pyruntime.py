@@ -127,11 +127,11 @@ def _lu(A, reg):
 
 
 def _lu_scaled(A):
-    """``_lu`` with the pivots regularised to 1e-13 of the largest entry (pb_newton_linear's; a block's slopes)."""
-    scale = 0.0
-    for row in A:
-        for v in row:
-            scale = abs(v) if abs(v) > scale else scale
+    """``_lu`` with the pivots regularised to 1e-13 of the largest entry (``pb_lu_scaled``: a linear
+    block's Newton, a block's slopes); None where A holds a non-finite entry."""
+    scale = max((abs(v) for row in A for v in row), default=0.0)
+    if not math.isfinite(scale):
+        return None
     return _lu(A, 1e-13 * (scale if scale > 0.0 else 1.0))
 
 
@@ -171,14 +171,13 @@ def _newton_linear(f, ctx, u):
         return _newton(f, ctx, u0)
     if norm == 0.0:
         return u, True
-    scale = max(abs(v) for row in J for v in row)
-    if not math.isfinite(scale):
-        return _newton(f, ctx, u0)
     J = [list(map(float, row)) for row in J]
     A = [list(row) for row in J]
     try:
-        piv = _lu(A, 1e-13 * (scale if scale > 0.0 else 1.0))
+        piv = _lu_scaled(A)
     except ARITH_ERRORS:
+        return _newton(f, ctx, u0)
+    if piv is None:
         return _newton(f, ctx, u0)
     for it in range(2):
         rounding = all(abs(ri) <= NEWTON_ROUNDING * sum(abs(a * uj) for a, uj in zip(row, u)) + NEWTON_ATOL

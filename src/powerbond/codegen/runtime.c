@@ -281,6 +281,15 @@ static int pb_newton(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
     return pb_scalar_bracket(u, f, ctx);
 }
 
+/* pb_lu with its pivots regularised to 1e-13 of A's largest entry (a linear block's Newton, the
+ * block's slopes in the Jacobian); 1 where A holds a non-finite entry. */
+static int pb_lu_scaled(int n, double *A, int *piv) {
+    double scale = 0.0;
+    for (int i = 0; i < n * n; ++i) { double a = fabs(A[i]); if (a > scale) scale = a; }
+    if (!isfinite(scale)) return 1;
+    return pb_lu(n, A, piv, 1e-13 * (scale > 0.0 ? scale : 1.0));
+}
+
 /* A block whose Jacobian does not depend on its unknowns (linear in them, as the frictions' holds
  * are): Newton's course on it, its first two iterations, the second on the first's LU (the Jacobian
  * is the same there), without evaluating and factoring the Jacobian again. Any other course (a
@@ -290,11 +299,11 @@ static int pb_newton_linear(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
     int piv[PB_BLOCK_MAX];
     for (int i = 0; i < n; ++i) u0[i] = u[i];
     f(ctx, u, r, J);
-    double norm = pb_norm2(n, r), scale = 0.0;
+    double norm = pb_norm2(n, r);
     if (!isfinite(norm)) return pb_newton(n, u, f, ctx);
     if (norm == 0.0) return 0;
-    for (int i = 0; i < n * n; ++i) { double a = fabs(J[i]); if (a > scale) scale = a; A[i] = J[i]; }
-    if (!isfinite(scale) || pb_lu(n, A, piv, 1e-13 * (scale > 0.0 ? scale : 1.0)) != 0) return pb_newton(n, u, f, ctx);
+    for (int i = 0; i < n * n; ++i) A[i] = J[i];
+    if (pb_lu_scaled(n, A, piv) != 0) return pb_newton(n, u, f, ctx);
     for (int it = 0; it < 2; ++it) {
         int rounding = 1, small = 1;
         for (int i = 0; i < n && rounding; ++i) {
