@@ -1,7 +1,7 @@
 """One C99 translation unit for a :class:`~powerbond.equations.program.Program`.
 
 Exported functions (``t`` in s, ``x`` states, ``p`` parameters in SI units of the model; ``work``
-is the caller's buffer of ``n_work`` doubles holding the implicit blocks' warm starts):
+is the caller's buffer of ``n_work`` doubles holding the implicit blocks' warm starts and linear blocks' LUs):
 
 * ``int pb_rhs(t, x, p, dx, work)``: ``dx = f(t, x, p)``, returns 0 or ``k + 1`` when Newton for
   implicit block ``k`` did not converge;
@@ -253,7 +253,8 @@ class CSourceWriter:
             cap = ", ".join(names[s] for s in b.captured) or "0.0"
             warm = ", ".join(f"work[{off + j}]" for j in range(m))
             store = " ".join(f"work[{off + j}] = u[{j}];" for j in range(m))
-            solver = "pb_newton_linear" if step.is_linear() else "pb_newton"
+            solver = (f"pb_newton_linear({m}, u, pb_block{b.index}_eval, &ctx, work + {b.cache})" if b.cache is not None
+                      else f"pb_newton({m}, u, pb_block{b.index}_eval, &ctx)")
             lines += [
                 f"    /* implicit block {b.index}: {_comment(step.label)} */",
                 f"    double {', '.join(unknowns)};",
@@ -261,7 +262,7 @@ class CSourceWriter:
                 f"        const double c[{max(len(b.captured), 1)}] = {{{cap}}};",
                 f"        double u[{m}] = {{{warm}}};",
                 "        const pb_ctx ctx = {t, x, p, c};",
-                f"        if ({solver}({m}, u, pb_block{b.index}_eval, &ctx) == 0) {{ {store} }}",
+                f"        if ({solver} == 0) {{ {store} }}",
                 f"        else if (status == 0) status = {b.index + 1};",
                 "        " + " ".join(f"{v} = u[{j}];" for j, v in enumerate(unknowns)),
                 "    }",

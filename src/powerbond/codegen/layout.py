@@ -3,13 +3,16 @@
 Every symbol of a :class:`~powerbond.equations.program.Program` gets a target-language name:
 time → ``t``, state i → ``x[i]``, parameter i → ``p[i]``, the k-th step target (assignment
 targets, block unknowns, block inner targets, jacobian-step targets, in program order) → ``v<k>``.
-Implicit block b owns ``work[offset_b : offset_b + n_b]`` (its warm start, the last solution).
+Implicit block b owns ``work[offset_b : offset_b + n_b]`` (its warm start, the last solution); a
+linear block (``ImplicitBlock.is_linear``) also owns ``work[cache_b : cache_b + 1 + 2 n_b² + n_b]``,
+after every warm start: the last Jacobian it factored and its LU (``pb_newton_linear``).
 Inside a block's residual function the unknowns are ``u[j]`` and the earlier targets the block
 reads are captured by value as ``c[j]``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import sympy
@@ -20,12 +23,14 @@ from powerbond.equations.program import Assign, ImplicitBlock, JacobianStep, Pro
 
 @dataclass(frozen=True)
 class BlockLayout:
-    """Where block ``index`` keeps its warm start and which earlier targets it reads."""
+    """Where block ``index`` keeps its warm start (and, linear, its LU: ``cache``, else None) and which
+    earlier targets it reads."""
 
     index: int
     block: ImplicitBlock
     offset: int
     captured: tuple[sympy.Symbol, ...]
+    cache: int | None = None
 
     @property
     def size(self) -> int:
@@ -101,7 +106,16 @@ def build_layout(program: Program) -> Layout:
             if not (0 <= i < n and 0 <= j < n):
                 raise ValueError(f"jacobian entry ({i}, {j}) outside the {n} x {n} matrix")
     block_max = max((b.size for b in blocks), default=1)
+    for k, b in enumerate(blocks):
+        if b.block.is_linear():
+            blocks[k] = dataclasses.replace(b, cache=offset)
+            offset += lu_cache_size(b.size)
     return Layout(names, tuple(blocks), offset, block_max, entries)
+
+
+def lu_cache_size(m: int) -> int:
+    """Doubles of a linear block's LU cache: a flag, the Jacobian factored, its LU and pivots."""
+    return 1 + 2 * m * m + m
 
 
 def jacobian_targets(step: JacobianStep) -> tuple[sympy.Symbol, ...]:

@@ -19,8 +19,9 @@ Events (``pb_advance``): the initial events fire in order at the start. Event k 
 condition crosses zero in its direction within a step while its guard holds at the step's start
 and at the crossing; the crossing is located by regula falsi (Illinois) on the time, each trial a
 fresh step from the step's start, the step then ends at the bracket's far side, the events fire in
-declaration order and the step goes on from there. More than ``ZENO_LIMIT`` firings in a row
-without time advancing give ``ERR_ZENO``.
+declaration order and the step goes on from there; a split ROS2 step that crossed is taken again
+as its pieces, each a step of its own (docs/conventions.md §6). More than ``ZENO_LIMIT`` firings in
+a row without time advancing give ``ERR_ZENO``.
 """
 
 from __future__ import annotations
@@ -330,32 +331,49 @@ class _Events:
             x[:] = xn
             return mod.events_list(t, x, p, work)
 
-        stalled = 0
-        a = ta
+        stalled, pieces, piece = 0, 0, 0
+        a = piece_a = ta
         while a < tb:
+            # a crossing in a step ROS2 split into 2^d pieces: the pieces as steps of their own (pb_advance)
+            b = tb if pieces == 0 or piece + 1 >= pieces else piece_a + (tb - piece_a) * ((piece + 1) / pieces)
             xa = list(x)
             self.held.forced = -1
-            gb, rc = step_from(a, tb, xa)
+            gb, rc = step_from(a, b, xa)
             if rc:
                 return rc
             self.held.forced = self.held.used  # ROS2: this try's halvings serve the trials (pb_advance)
-            if method == 2 and self.held.age > 1 and any(self.armed(k, g, gb) for k in range(self.n)):
+            crossed = any(self.armed(k, g, gb) for k in range(self.n))
+            if crossed and method == 2 and self.held.age > 1:
                 # a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), as
-                # every trial step of locate does (pb_advance in runtime.c)
+                # every trial step of locate does, with its own halvings (pb_advance in runtime.c)
                 self.held.drop()
-                gb, rc = step_from(a, tb, xa)
+                self.held.forced = -1
+                gb, rc = step_from(a, b, xa)
                 if rc:
                     return rc
-            t_hit = tb
+                self.held.forced = self.held.used
+                crossed = any(self.armed(k, g, gb) for k in range(self.n))
+            if not crossed:  # nothing crossed: the step stands
+                g[:] = gb
+                if method == 2:
+                    self.held.rescale(x)
+                piece += 1 if pieces else 0
+                a = b
+                continue
+            if pieces == 0 and self.held.used > 0:  # a split step crossed: its pieces
+                pieces, piece, piece_a = 1 << self.held.used, 0, a
+                x[:] = xa
+                continue
+            t_hit = b
             for k in range(self.n):
                 if not self.armed(k, g, gb):
                     continue
-                rc, tk = self.locate(k, a, xa, g[k], tb, gb[k])
+                rc, tk = self.locate(k, a, xa, g[k], b, gb[k])
                 if rc:
                     return rc
                 if tk < t_hit:
                     t_hit = tk
-            if t_hit < tb:  # an event before tb: step again, to the crossing
+            if t_hit < b:  # an event before b: step again, to the crossing
                 gb, rc = step_from(a, t_hit, xa)
                 if rc:
                     return rc
@@ -375,13 +393,17 @@ class _Events:
                 rc, gb = self.settle(t_hit, x, gb)
                 if rc:
                     return rc
-            if fired or t_hit < tb:  # time must advance past events, fired or not (runtime.c)
+            if fired or t_hit < b:  # time must advance past events, fired or not (runtime.c)
                 stalled = 0 if t_hit - a > EVENT_STALL * max(1.0, abs(t_hit)) else stalled + 1
                 if stalled > ZENO_LIMIT:
                     return ERR_ZENO
             g[:] = gb
             if method == 2:
                 self.held.rescale(x)
+            if pieces and not fired and t_hit == b:
+                piece += 1
+            else:
+                pieces = 0
             a = t_hit
         self.held.forced = -1
         return 0

@@ -293,17 +293,29 @@ static int pb_lu_scaled(int n, double *A, int *piv) {
 /* A block whose Jacobian does not depend on its unknowns (linear in them, as the frictions' holds
  * are): Newton's course on it, its first two iterations, the second on the first's LU (the Jacobian
  * is the same there), without evaluating and factoring the Jacobian again. Any other course (a
- * step the line search would shorten, a third iteration) is left to pb_newton from the warm start. */
-static int pb_newton_linear(int n, double *u, pb_resfun f, const pb_ctx *ctx) {
-    double r[PB_BLOCK_MAX], du[PB_BLOCK_MAX], u0[PB_BLOCK_MAX], J[PB_BLOCK_MAX * PB_BLOCK_MAX], A[PB_BLOCK_MAX * PB_BLOCK_MAX];
+ * step the line search would shorten, a third iteration) is left to pb_newton from the warm start.
+ * cache (layout.lu_cache_size(n) doubles: a flag, the Jacobian last factored, its LU, the pivots)
+ * keeps the last LU: a Jacobian equal to it bit for bit (the holds' depends on the parameters and
+ * the stuck flags only) takes it instead of a new one, the same numbers. */
+static int pb_newton_linear(int n, double *u, pb_resfun f, const pb_ctx *ctx, double *cache) {
+    double r[PB_BLOCK_MAX], du[PB_BLOCK_MAX], u0[PB_BLOCK_MAX], J[PB_BLOCK_MAX * PB_BLOCK_MAX];
+    double *held = cache + 1, *A = cache + 1 + n * n, *pivots = cache + 1 + 2 * n * n;
     int piv[PB_BLOCK_MAX];
     for (int i = 0; i < n; ++i) u0[i] = u[i];
     f(ctx, u, r, J);
     double norm = pb_norm2(n, r);
     if (!isfinite(norm)) return pb_newton(n, u, f, ctx);
     if (norm == 0.0) return 0;
-    for (int i = 0; i < n * n; ++i) A[i] = J[i];
-    if (pb_lu_scaled(n, A, piv) != 0) return pb_newton(n, u, f, ctx);
+    if (cache[0] == 1.0 && memcmp(held, J, sizeof(double) * (size_t)(n * n)) == 0) {
+        for (int i = 0; i < n; ++i) piv[i] = (int)pivots[i];
+    } else {
+        cache[0] = 0.0;
+        for (int i = 0; i < n * n; ++i) A[i] = J[i];
+        if (pb_lu_scaled(n, A, piv) != 0) return pb_newton(n, u, f, ctx);
+        for (int i = 0; i < n * n; ++i) held[i] = J[i];
+        for (int i = 0; i < n; ++i) pivots[i] = (double)piv[i];
+        cache[0] = 1.0;
+    }
     for (int it = 0; it < 2; ++it) {
         int rounding = 1, small = 1;
         for (int i = 0; i < n && rounding; ++i) {
@@ -647,7 +659,10 @@ static int pb_step_from(int method, double a, double t, const double *xa, double
     return pb_events_impl(t, x, p, gb, work);
 }
 
-/* Advance x from ta to tb, handling the events inside; g holds the event functions at (ta, x). */
+/* Advance x from ta to tb, handling the events inside; g holds the event functions at (ta, x).
+ * A crossing in a step ROS2 split into 2^d pieces: the pieces are taken as steps of their own, each
+ * with its own location (else every trial step of the location would take 2^d pieces); an event
+ * fired inside a piece ends them, and the rest of the step is a step again. */
 static int pb_advance(int method, double ta, double tb, double *x, double *p, double *work, double *s, int *piv,
                       double *g, pb_log *log) {
     if (PB_NEVENT == 0) {
@@ -656,12 +671,14 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
         return rc;
     }
     double xa[PB_NXA], xt[PB_NXA], gb[2 * PB_NEA], gt[2 * PB_NEA];
-    int fired[PB_NEA], rc, stalled = 0;
-    double a = ta;
+    int fired[PB_NEA], rc, stalled = 0, pieces = 0, piece = 0;
+    double a = ta, piece_a = ta;
     while (a < tb) {
+        const double b = pieces == 0 || piece + 1 >= pieces ? tb
+                         : piece_a + (tb - piece_a) * ((double)(piece + 1) / (double)pieces);
         for (int i = 0; i < PB_NX; ++i) xa[i] = x[i];
         s[PB_SCRATCH_SPLIT] = -1.0;
-        if ((rc = pb_step_from(method, a, tb, xa, x, p, work, s, piv, gb))) return rc;
+        if ((rc = pb_step_from(method, a, b, xa, x, p, work, s, piv, gb))) return rc;
         /* ROS2: the halvings this try took serve the re-step, the trial steps and the step to the
          * crossing (pb_ros2: the state a continuous function of the step's end) */
         s[PB_SCRATCH_SPLIT] = s[PB_SCRATCH_SPLIT + 1];
@@ -671,18 +688,37 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             /* a crossing after a ROS2 step on a held LU: step again on the Jacobian at (a, xa), the
              * one every trial step of pb_locate takes, so that the crossing is one of a continuous
              * map of the time (a W-method's result depends on its W: a lock found by the held W
-             * and missed by the fresh one would lock a clutch still slipping) */
+             * and missed by the fresh one would lock a clutch still slipping), with the halvings its
+             * own split test finds */
             pb_drop_jacobian(s);
-            if ((rc = pb_step_from(method, a, tb, xa, x, p, work, s, piv, gb))) return rc;
+            s[PB_SCRATCH_SPLIT] = -1.0;
+            if ((rc = pb_step_from(method, a, b, xa, x, p, work, s, piv, gb))) return rc;
+            s[PB_SCRATCH_SPLIT] = s[PB_SCRATCH_SPLIT + 1];
+            any = 0;
+            for (int k = 0; k < PB_NEVENT && !any; ++k) any = pb_armed(k, g, gb);
         }
-        double t_hit = tb;
+        if (!any) { /* nothing crossed: the step stands */
+            for (int k = 0; k < 2 * PB_NEA; ++k) g[k] = gb[k];
+            pb_rescale(method, s, x);
+            if (pieces) ++piece;
+            a = b;
+            continue;
+        }
+        if (pieces == 0 && s[PB_SCRATCH_SPLIT + 1] > 0.0) { /* a split step crossed: its pieces */
+            pieces = 1 << (int)s[PB_SCRATCH_SPLIT + 1];
+            piece = 0;
+            piece_a = a;
+            for (int i = 0; i < PB_NX; ++i) x[i] = xa[i];
+            continue;
+        }
+        double t_hit = b;
         for (int k = 0; k < PB_NEVENT; ++k) {
             if (!pb_armed(k, g, gb)) continue;
             double tk;
-            if ((rc = pb_locate(method, k, a, xa, g[k], tb, gb[k], p, work, s, piv, xt, gt, &tk))) return rc;
+            if ((rc = pb_locate(method, k, a, xa, g[k], b, gb[k], p, work, s, piv, xt, gt, &tk))) return rc;
             if (tk < t_hit) t_hit = tk;
         }
-        if (t_hit < tb)  /* an event before tb: step again, to the crossing */
+        if (t_hit < b)  /* an event before b: step again, to the crossing */
             if ((rc = pb_step_from(method, a, t_hit, xa, x, p, work, s, piv, gb))) return rc;
         int n_fired = 0;
         for (int k = 0; k < PB_NEVENT; ++k)
@@ -698,7 +734,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
             if ((rc = pb_events_impl(t_hit, x, p, gb, work))) return rc;
             if ((rc = pb_settle(t_hit, x, p, work, gb, log))) return rc;
         }
-        if (n_fired || t_hit < tb) {
+        if (n_fired || t_hit < b) {
             /* time must advance past events, fired or not (a crossing located over and over whose
              * final step does not cross would otherwise creep on by 1e-13 s a loop) */
             stalled = t_hit - a > PB_EVENT_STALL * fmax(1.0, fabs(t_hit)) ? 0 : stalled + 1;
@@ -706,6 +742,8 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
         }
         for (int k = 0; k < 2 * PB_NEA; ++k) g[k] = gb[k];
         pb_rescale(method, s, x);
+        if (pieces && !n_fired && t_hit == b) ++piece;
+        else pieces = 0;
         a = t_hit;
     }
     s[PB_SCRATCH_SPLIT] = -1.0;
