@@ -1,7 +1,8 @@
 """sedan-planetary (seed 003's parts on the sedan: docs/sedan-planetary.md) against the plain sedan over
 UDDS, in one process, each with its default method and step: wall time (loading included, the models
-compiled before), events, fuel and the largest speed error; sedan-planetary again at half and at
-twice its step, to show what the step costs in fuel and in time. Issue 20's goal: within 3x the sedan's time.
+compiled before), events, fuel and the largest speed error; sedan-planetary again at half and at a
+quarter of its step, to show what the step costs in fuel and in time. Issue 20's goal: within 3x the
+sedan's time.
 
     python benchmarks/sedan_planetary_udds.py        (writes docs/benchmarks-sedan-planetary.md)
 """
@@ -40,7 +41,7 @@ def measure(vehicle: str, *, cycle, repeats: int, dt: float | None = None) -> di
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=3, help="best of this many runs of the sedan (sedan-planetary: 1)")
+    parser.add_argument("--repeats", type=int, default=3, help="best of this many runs of each vehicle at its own step (the smaller steps: 1)")
     parser.add_argument("--no-write", action="store_true", help="print only")
     options = parser.parse_args()
     from powerbond.vehicles.cycles import Cycle, load_cycle
@@ -51,15 +52,15 @@ def main() -> None:
     rows = []
     for label, cycle in cycles.items():
         sedan = measure("sedan", cycle=cycle, repeats=options.repeats)
-        planetary = measure("sedan-planetary", cycle=cycle, repeats=1)
+        planetary = measure("sedan-planetary", cycle=cycle, repeats=options.repeats)
         half = measure("sedan-planetary", cycle=cycle, repeats=1, dt=planetary["step"] / 2)
-        double = measure("sedan-planetary", cycle=cycle, repeats=1, dt=planetary["step"] * 2)
-        rows += [(label, sedan, sedan), (label, planetary, sedan), (label, half, sedan), (label, double, sedan)]
+        quarter = measure("sedan-planetary", cycle=cycle, repeats=1, dt=planetary["step"] / 4)
+        rows += [(label, sedan, sedan), (label, planetary, sedan), (label, half, sedan), (label, quarter, sedan)]
     lines = [
         "# Benchmark: sedan-planetary over UDDS against the sedan", "",
         generated_by("python benchmarks/sedan_planetary_udds.py") + " One process; each vehicle compiled "
-        "before it is timed; `simulate_vehicle(VEHICLE, cycle, energy=False)` with loading, the sedan best of "
-        f"{options.repeats}, sedan-planetary once. Issue 20's goal: within 3× the sedan's time.", "",
+        "before it is timed; `simulate_vehicle(VEHICLE, cycle, energy=False)` with loading, each vehicle at its "
+        f"own step best of {options.repeats}, the smaller steps once. Issue 20's goal: within 3× the sedan's time.", "",
         "| cycle | vehicle | method, step | wall [s] | × sedan | events (most) | fuel [kg] | largest speed error [m/s] |",
         "|---|---|---|---|---|---|---|---|"]
     for label, row, sedan in rows:

@@ -48,8 +48,9 @@ T_OUT = 8.5           # the tip-out [s]
 #: (8.0 to 8.4 m/s, 170 rad/s, 110 N m on the shafts: the lash closed), step to 0.5 in 50 ms, tip-out.
 PEDALS = [(0, 0), (0.5, 0), (0.7, 0.15), (3.5, 0.15), (4.0, 0.06), (T_TIP, 0.06), (T_TIP + 0.05, 0.5),
           (T_OUT, 0.5), (T_OUT + 0.05, 0.0), (10.0, 0.0)]
-#: ROS2 at 2 ms (the vehicle's own step is 5 ms): ROS2's own damping of a 5 Hz mode is 0.014 at
-#: 5 ms and 0.001 at 2 ms, its frequency error 2 % and 0.5 % (its stability function R(i w h)).
+#: ROS2 at 2 ms (the vehicle's own step is 10 ms): ROS2's own damping of an undamped 5 Hz mode and
+#: its frequency error (ros2_on_an_oscillation, printed by main) are 0.076 and +6.8 % at 10 ms,
+#: 0.014 and +2.8 % at 5 ms, 0.001 and +0.5 % at 2 ms.
 DT = 0.002
 #: The output every 5 ms (40 samples a period, extrema by parabolas). With the output every 2 ms
 #: (every step a stop) the run is the same up to the tip-out, but after it the right shaft hangs at
@@ -98,6 +99,19 @@ def ringing(t, torque, *, t_tip: float = T_TIP, window: float = 0.9, floor: floa
     f_d = 1 / (2 * float(np.mean(half)))
     return {"extrema": extrema, "trend": trend, "f_damped": f_d, "zeta": zeta,
             "f_natural": f_d / math.sqrt(1 - zeta ** 2), "decrement": delta}
+
+
+def ros2_on_an_oscillation(f_hz: float, h: float) -> tuple[float, float]:
+    """ROS2's own damping ratio and relative frequency error on an undamped mode y' = i w y, w = 2 pi f,
+    from its stability function (docs/conventions.md §8, with W exact: z = i w h):
+      h k1 = z / (1 - gamma z),  h k2 = (z (1 + h k1) - 2 h k1) / (1 - gamma z),  R = 1 + 3/2 h k1 + 1/2 h k2,
+    the numerical eigenvalue l = ln R / h: zeta = -Re l / |l|, error = Im l / w - 1."""
+    gamma, w = 1 + 1 / math.sqrt(2), 2 * math.pi * f_hz
+    z = 1j * w * h
+    k1 = z / (1 - gamma * z)
+    k2 = (z * (1 + k1) - 2 * k1) / (1 - gamma * z)
+    lam = complex(np.log(1 + 1.5 * k1 + 0.5 * k2)) / h
+    return -lam.real / abs(lam), lam.imag / w - 1
 
 
 def two_inertia(values: dict) -> dict:
@@ -281,6 +295,9 @@ def sensitivity(numbers: dict) -> str:
 
 
 def main():
+    for h in (0.01, 0.005, 0.002):
+        zeta, error = ros2_on_an_oscillation(5.0, h)
+        print(f"ROS2 at {h * 1e3:g} ms on an undamped 5 Hz mode: zeta {zeta:.4f}, frequency {error:+.2%}")
     numbers = measure()
     print(report(numbers))
     print(sensitivity(numbers))

@@ -19,8 +19,10 @@ def main():
     t = np.array([0, 2, 8, 14, 15.5, 22])
     v = np.array([0, 0, 6, 6, 7.8, 7.8])          # cruise at 6 m/s in 2nd, tip-in 1.2 m/s^2 for 1.5 s, tip-out
     grid = np.arange(0, 22.001, 0.1)
+    # ROS2 at 2 ms, not the vehicle's 10 ms: at 10 ms ROS2 itself damps a 5 Hz ringing by zeta 0.076
+    # (examples/sedan_planetary_locked_shuffle.py, ros2_on_an_oscillation)
     _, result, summary = simulate_vehicle("sedan-planetary", Cycle("tip-in", grid, np.interp(grid, t, v)),
-                                          output_dt=0.002)
+                                          dt=0.002, output_dt=0.002)
     time = np.asarray(result.t)
     speed = np.asarray(result["vehicle_speed"])
     panels = [("half_shaft_torque", "half-shaft torque [N m]", np.asarray(result["half_shaft_torque"])),

@@ -76,3 +76,33 @@ def test_the_planetary_gearboxs_hold_block_jacobian_equals_central_differences_w
         exact, numeric = system.jacobian(0.0, x, q), central_differences(system, x, q)
         scale = np.abs(numeric).max(axis=1, keepdims=True) + 1e-12   # each row by its largest entry
         np.testing.assert_allclose(exact / scale, numeric / scale, atol=1e-6)
+
+
+def two_block_program() -> Program:
+    """Two linear blocks, k u1 + u2 = x, u1 - u2 = y (J = [[k, 1], [1, -1]]: a parameter alone) and
+    x w1 + w2 = 1, w1 - w2 = y (J = [[x, 1], [1, -1]]: a state), x' = u1 + w1, y' = u2 + w2: with the
+    LU a linear block keeps (runtime.c pb_newton_linear: a key, k, and a Jacobian compared bit for
+    bit, x) the solutions follow k and x, and each block's kept LU and warm start stay its own. (A
+    stale LU would not show in the numbers: the linear Newton's check hands it to the damped Newton.)"""
+    t, x, y, k, u1, u2, w1, w2 = sp.symbols("t x y k u1 u2 w1 w2", real=True)
+    one = sp.Integer(1)
+    keyed = ImplicitBlock(unknowns=(u1, u2), inner=(), residuals=(k * u1 + u2 - x, u1 - u2 - y),
+                          jacobian=((k, one), (one, -one)), label="keyed")
+    compared = ImplicitBlock(unknowns=(w1, w2), inner=(), residuals=(x * w1 + w2 - 1, w1 - w2 - y),
+                             jacobian=((x, one), (one, -one)), label="compared")
+    assert keyed.is_linear() and compared.is_linear()
+    steps = [keyed, compared]
+    derivatives = [u1 + w1, u2 + w2]
+    jacobian_steps, entries = forward_jacobian(steps, derivatives, [x, y])
+    return Program(time=t, states=(x, y), parameters=(k,), steps=tuple(steps), derivatives=tuple(derivatives),
+                   outputs=(u1, u2, w1, w2), jacobian_steps=tuple(jacobian_steps), jacobian=tuple(entries))
+
+
+@pytest.mark.parametrize("backend", ["c", "python"])
+def test_a_linear_blocks_kept_lu_follows_its_parameters_and_states(cache, backend):
+    system = compile_program(two_block_program(), key="two-blocks", backend=backend)
+    for x, y, k in [(1.0, 2.0, 3.0), (1.0, 2.0, 3.0), (1.0, 2.0, -2.0), (0.3, 2.0, -2.0), (0.3, 2.0, 3.0),
+                    (1.0, 2.0, 3.0)]:
+        u = np.linalg.solve([[k, 1.0], [1.0, -1.0]], [x, y])
+        w = np.linalg.solve([[x, 1.0], [1.0, -1.0]], [1.0, y])
+        np.testing.assert_allclose(system.rhs(0.0, [x, y], [k]), u + w, rtol=1e-13)

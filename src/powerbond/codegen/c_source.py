@@ -253,8 +253,9 @@ class CSourceWriter:
             cap = ", ".join(names[s] for s in b.captured) or "0.0"
             warm = ", ".join(f"work[{off + j}]" for j in range(m))
             store = " ".join(f"work[{off + j}] = u[{j}];" for j in range(m))
-            solver = (f"pb_newton_linear({m}, u, pb_block{b.index}_eval, &ctx, work + {b.cache})" if b.cache is not None
-                      else f"pb_newton({m}, u, pb_block{b.index}_eval, &ctx)")
+            keys = "NULL, 0" if b.keys is None else f"pb_block{b.index}_keys, {len(b.keys)}"
+            solver = (f"pb_newton_linear({m}, u, pb_block{b.index}_eval, &ctx, work + {b.cache}, {keys})"
+                      if b.cache is not None else f"pb_newton({m}, u, pb_block{b.index}_eval, &ctx)")
             lines += [
                 f"    /* implicit block {b.index}: {_comment(step.label)} */",
                 f"    double {', '.join(unknowns)};",
@@ -286,6 +287,9 @@ class CSourceWriter:
         lines.append("    if (Jb) {")
         lines += [f"        Jb[{i * m + j}] = {pr.expr(e)};" for i, row in enumerate(blk.jacobian) for j, e in enumerate(row)]
         lines.append("    }\n}\n")
+        if b.keys is not None:  # the parameters its Jacobian reads (pb_newton_linear)
+            lines.append(f"static const int pb_block{b.index}_keys[{max(len(b.keys), 1)}] = "
+                         f"{{{', '.join(map(str, b.keys)) or '0'}}};\n")
         return "\n".join(lines)
 
 

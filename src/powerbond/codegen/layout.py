@@ -4,8 +4,10 @@ Every symbol of a :class:`~powerbond.equations.program.Program` gets a target-la
 time → ``t``, state i → ``x[i]``, parameter i → ``p[i]``, the k-th step target (assignment
 targets, block unknowns, block inner targets, jacobian-step targets, in program order) → ``v<k>``.
 Implicit block b owns ``work[offset_b : offset_b + n_b]`` (its warm start, the last solution); a
-linear block (``ImplicitBlock.is_linear``) also owns ``work[cache_b : cache_b + 1 + 2 n_b² + n_b]``,
-after every warm start: the last Jacobian it factored and its LU (``pb_newton_linear``).
+linear block (``ImplicitBlock.is_linear``) also owns ``lu_cache_size(n_b, len(keys_b))`` doubles from
+``work[cache_b]``, after every warm start: the last Jacobian it factored, its LU and, where the
+Jacobian reads parameters alone, the values of those parameters (``keys_b``) it was made with
+(``pb_newton_linear``).
 Inside a block's residual function the unknowns are ``u[j]`` and the earlier targets the block
 reads are captured by value as ``c[j]``.
 """
@@ -23,14 +25,15 @@ from powerbond.equations.program import Assign, ImplicitBlock, JacobianStep, Pro
 
 @dataclass(frozen=True)
 class BlockLayout:
-    """Where block ``index`` keeps its warm start (and, linear, its LU: ``cache``, else None) and which
-    earlier targets it reads."""
+    """Where block ``index`` keeps its warm start (and, linear, its LU: ``cache``, else None), which
+    earlier targets it reads and, where its Jacobian reads parameters alone, their indices (``keys``)."""
 
     index: int
     block: ImplicitBlock
     offset: int
     captured: tuple[sympy.Symbol, ...]
     cache: int | None = None
+    keys: tuple[int, ...] | None = None
 
     @property
     def size(self) -> int:
@@ -106,16 +109,19 @@ def build_layout(program: Program) -> Layout:
             if not (0 <= i < n and 0 <= j < n):
                 raise ValueError(f"jacobian entry ({i}, {j}) outside the {n} x {n} matrix")
     block_max = max((b.size for b in blocks), default=1)
+    index = {symbol: i for i, symbol in enumerate(program.parameters)}
     for k, b in enumerate(blocks):
         if b.block.is_linear():
-            blocks[k] = dataclasses.replace(b, cache=offset)
-            offset += lu_cache_size(b.size)
+            read = _free(e for row in b.block.jacobian for e in row)
+            keys = tuple(sorted(index[s] for s in read)) if all(s in index for s in read) else None
+            blocks[k] = dataclasses.replace(b, cache=offset, keys=keys)
+            offset += lu_cache_size(b.size, len(keys or ()))
     return Layout(names, tuple(blocks), offset, block_max, entries)
 
 
-def lu_cache_size(m: int) -> int:
-    """Doubles of a linear block's LU cache: a flag, the Jacobian factored, its LU and pivots."""
-    return 1 + 2 * m * m + m
+def lu_cache_size(m: int, n_keys: int) -> int:
+    """Doubles of a linear block's LU cache: a flag, the Jacobian factored, its LU, pivots and keys."""
+    return 1 + 2 * m * m + m + n_keys
 
 
 def jacobian_targets(step: JacobianStep) -> tuple[sympy.Symbol, ...]:

@@ -294,26 +294,32 @@ static int pb_lu_scaled(int n, double *A, int *piv) {
  * are): Newton's course on it, its first two iterations, the second on the first's LU (the Jacobian
  * is the same there), without evaluating and factoring the Jacobian again. Any other course (a
  * step the line search would shorten, a third iteration) is left to pb_newton from the warm start.
- * cache (layout.lu_cache_size(n) doubles: a flag, the Jacobian last factored, its LU, the pivots)
- * keeps the last LU: a Jacobian equal to it bit for bit (the holds' depends on the parameters and
- * the stuck flags only) takes it instead of a new one, the same numbers. */
-static int pb_newton_linear(int n, double *u, pb_resfun f, const pb_ctx *ctx, double *cache) {
-    double r[PB_BLOCK_MAX], du[PB_BLOCK_MAX], u0[PB_BLOCK_MAX], J[PB_BLOCK_MAX * PB_BLOCK_MAX];
-    double *held = cache + 1, *A = cache + 1 + n * n, *pivots = cache + 1 + 2 * n * n;
-    int piv[PB_BLOCK_MAX];
+ * cache (layout.lu_cache_size doubles: a flag, the Jacobian last factored, its LU, the pivots, the
+ * keys' values) keeps the last LU: a Jacobian equal to it bit for bit (the holds' depends on the
+ * parameters and the stuck flags only) takes it instead of a new one, the same numbers; a Jacobian
+ * that reads the parameters p[keys[0..n_keys)] alone (keys not NULL) is not evaluated again while
+ * they keep the values it was made with. */
+static int pb_newton_linear(int n, double *u, pb_resfun f, const pb_ctx *ctx, double *cache, const int *keys,
+                            int n_keys) {
+    double r[PB_BLOCK_MAX], du[PB_BLOCK_MAX], u0[PB_BLOCK_MAX], fresh[PB_BLOCK_MAX * PB_BLOCK_MAX];
+    double *held = cache + 1, *A = cache + 1 + n * n, *pivots = cache + 1 + 2 * n * n, *values = pivots + n;
+    int piv[PB_BLOCK_MAX], keyed = keys != NULL && cache[0] == 1.0;
+    for (int k = 0; keyed && k < n_keys; ++k) keyed = values[k] == ctx->p[keys[k]];
+    const double *J = keyed ? held : fresh;
     for (int i = 0; i < n; ++i) u0[i] = u[i];
-    f(ctx, u, r, J);
+    f(ctx, u, r, keyed ? NULL : fresh);
     double norm = pb_norm2(n, r);
     if (!isfinite(norm)) return pb_newton(n, u, f, ctx);
     if (norm == 0.0) return 0;
-    if (cache[0] == 1.0 && memcmp(held, J, sizeof(double) * (size_t)(n * n)) == 0) {
+    if (keyed || (cache[0] == 1.0 && memcmp(held, fresh, sizeof(double) * (size_t)(n * n)) == 0)) {
         for (int i = 0; i < n; ++i) piv[i] = (int)pivots[i];
     } else {
         cache[0] = 0.0;
-        for (int i = 0; i < n * n; ++i) A[i] = J[i];
+        for (int i = 0; i < n * n; ++i) A[i] = fresh[i];
         if (pb_lu_scaled(n, A, piv) != 0) return pb_newton(n, u, f, ctx);
-        for (int i = 0; i < n * n; ++i) held[i] = J[i];
+        for (int i = 0; i < n * n; ++i) held[i] = fresh[i];
         for (int i = 0; i < n; ++i) pivots[i] = (double)piv[i];
+        for (int k = 0; keys != NULL && k < n_keys; ++k) values[k] = ctx->p[keys[k]];
         cache[0] = 1.0;
     }
     for (int it = 0; it < 2; ++it) {
