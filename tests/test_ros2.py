@@ -55,6 +55,19 @@ def test_second_order_with_a_jacobian_held_over_steps(backend):
     assert errors[1] / errors[2] == pytest.approx(4.0, rel=0.15)
 
 
+@pytest.mark.parametrize("backend", ["c", "python"])
+def test_the_rows_asked_for_do_not_change_the_run(backend):
+    """The cubic x' = -x^3 at 10 ms, rows every step, every 0.1 s or only at the end: a W held over an
+    output time (not a breakpoint) serves the steps after it, so the path is the same and the end
+    agrees to the rounding of the step times (a W made anew at every output time moved it by 1.1e-4),
+    and within 1e-3 of the closed form x0 / sqrt(1 + 2 x0^2 t) (second order: 6.7e-4 at this step)."""
+    system, x0, t_end = cubic(backend), 2.0, 1.0
+    ends = [integrate(system, x0=[x0], params=[], t_end=t_end, method="ros2", dt=0.01, output_dt=every).x[-1, 0]
+            for every in (0.01, 0.1, t_end)]
+    assert max(ends) - min(ends) <= 1e-14
+    assert ends[0] == pytest.approx(x0 / math.sqrt(1 + 2 * x0**2 * t_end), abs=1e-3)
+
+
 def test_backends_agree_on_the_held_jacobian():
     runs = [integrate(cubic(be), x0=[2.0], params=[], t_end=1.0, method="ros2", dt=0.01, output_dt=0.1)
             for be in ("c", "python")]

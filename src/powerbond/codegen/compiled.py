@@ -293,7 +293,8 @@ class CompiledSystem:
         ``method``: ``"rk4"`` (classic Runge–Kutta), ``"euler-si"`` (x+ = x + h (I - hJ)^-1 f(x)) or
         ``"ros2"`` (the two-stage Rosenbrock method of Verwer et al.) or ``"mixed"`` (seed 002's Euler: the
         stiff states semi-implicit, the rest explicit); docs/conventions.md §8.
-        Rows are written at stops flagged in ``is_output``: the state and the outputs whose indices
+        ``is_output``'s bits at each stop: 1 a row there, 2 a breakpoint there (a ROS2 W is made anew
+        after it; it serves the steps after a stop without). Rows hold the state and the outputs whose indices
         ``keep`` lists (default all; none computed for an empty ``keep``), ``out_y``'s columns in
         that order. Never raises for a run-time failure.
         With ``progress``, the run goes on in a thread and ``progress(share of rows written)`` is
@@ -310,7 +311,7 @@ class CompiledSystem:
             raise ValueError("stops and is_output must have the same length")
         if np.any(np.diff(stops) < 0):
             raise ValueError("stops must be sorted")
-        n_rows = int(np.count_nonzero(flags))
+        n_rows = int(np.count_nonzero(flags & 1))
         x = self._vec(x0, self.n_states, "x0").copy()
         p = self._params(p).copy()
         if keep is not None:

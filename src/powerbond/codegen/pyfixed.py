@@ -34,6 +34,9 @@ from powerbond.codegen.pyruntime import _lu, _lu_solve
 
 STATE_LIMIT = 1e150
 ZENO_LIMIT = 100
+#: The bits of a stop's flag (PB_STOP_ROW, PB_STOP_BREAK in runtime.c): a row there; a breakpoint
+#: there, where the held W is dropped.
+STOP_ROW, STOP_BREAK = 1, 2
 #: Events closer than this (relative) time do not advance time (PB_EVENT_STALL in runtime.c).
 EVENT_STALL = 2e-13
 #: ROS2's gamma, 1 + 1/sqrt(2) (PB_ROS2_GAMMA in runtime.c).
@@ -448,12 +451,13 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
         status, g = events.start(stops[0], x)
         if status:
             return status, k, fail_t, events.count
-        if flags[0] and (status := row(stops[0])):
+        if flags[0] & STOP_ROW and (status := row(stops[0])):
             return status, k, fail_t, events.count
         for s in range(len(stops) - 1):
             ta, tb = stops[s], stops[s + 1]
             length = tb - ta
-            events.held.drop()  # a stop may change the inputs (as pb_integrate)
+            if flags[s] & STOP_BREAK:  # an expression may switch there (as pb_integrate)
+                events.held.drop()
             if length > 0.0:
                 n = max(1, math.ceil(length / dt - 1e-9))
                 for i in range(n):
@@ -463,7 +467,7 @@ def integrate_python(mod, code, stops, flags, dt, x_arr, p_arr, work_arr, out_x,
                     if status:
                         return status, k, a, events.count
             fail_t = tb
-            if flags[s + 1] and (status := row(tb)):
+            if flags[s + 1] & STOP_ROW and (status := row(tb)):
                 return status, k, fail_t, events.count
         return 0, k, fail_t, events.count
     finally:

@@ -768,11 +768,17 @@ static int pb_start_events(double t0, double *x, double *p, double *work, double
     return PB_NEVENT ? pb_events_impl(t0, x, p, g, work) : 0;
 }
 
+/* is_output's bits at a stop: a row there; a breakpoint there (the held W is dropped: an expression
+ * may switch at it). */
+#define PB_STOP_ROW 1
+#define PB_STOP_BREAK 2
+
 /* Whole fixed-step run: between consecutive stops ceil(len/dt_max) equal steps; rows at stops
- * flagged is_output, each the state and the outputs (every one for keep NULL, else the n_keep listed
- * in keep). Events change x and the discrete entries of p (the caller's copy) and are
- * logged (time, index) up to log_cap entries; *n_log counts them all. On failure: returns the code,
- * *fail_t = time of the last good state left in x. */
+ * flagged PB_STOP_ROW in is_output, each the state and the outputs (every one for keep NULL, else the
+ * n_keep listed in keep); a ROS2 W held over a stop without PB_STOP_BREAK serves the steps after it.
+ * Events change x and the discrete entries of p (the caller's copy) and are logged (time, index)
+ * up to log_cap entries; *n_log counts them all. On failure: returns the code, *fail_t = time of
+ * the last good state left in x. */
 int pb_integrate(int method, int n_stops, const double *stops, const int *is_output, double dt_max, double *x,
                  double *p, double *work, double *out_x, double *out_y, const int *keep, int n_keep,
                  double *fail_t, int *n_written, double *log_t, int *log_k, int log_cap, int *n_log) {
@@ -790,13 +796,13 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
     pb_scratch_start(s, x);
     if (!pb_finite_state(x)) { rc = PB_ERR_NONFINITE; goto done; }
     if ((rc = pb_start_events(stops[0], x, p, work, g, &log))) goto done;
-    if (is_output[0]) {
+    if (is_output[0] & PB_STOP_ROW) {
         if ((rc = pb_write_row(k, stops[0], x, p, work, out_x, out_y, keep, n_keep))) goto done;
         *n_written = ++k;
     }
     for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
         double ta = stops[sidx], tb = stops[sidx + 1], len = tb - ta;
-        pb_drop_jacobian(s); /* a stop may change the inputs */
+        if (is_output[sidx] & PB_STOP_BREAK) pb_drop_jacobian(s); /* an expression may switch there */
         if (len > 0.0) {
             double r = ceil(len / dt_max - 1e-9);
             long n = r < 1.0 ? 1 : (long)r;
@@ -807,7 +813,7 @@ int pb_integrate(int method, int n_stops, const double *stops, const int *is_out
             }
         }
         *fail_t = tb;
-        if (is_output[sidx + 1]) {
+        if (is_output[sidx + 1] & PB_STOP_ROW) {
             if ((rc = pb_write_row(k, tb, x, p, work, out_x, out_y, keep, n_keep))) goto done;
             *n_written = ++k;
         }
@@ -974,7 +980,8 @@ static int pb_batch_alloc(const pb_batch_job *job, pb_batch_scratch *w) {
     return 0;
 }
 
-/* The output times merged with the set's breakpoints (as np.union1d; is_out as np.isin(stops, times)). */
+/* The output times merged with the set's breakpoints (as np.union1d; is_out PB_STOP_ROW where
+ * np.isin(stops, times), PB_STOP_BREAK where np.isin(stops, breakpoints)). */
 static int pb_batch_stops(const pb_batch_job *job, const double *p, double *bps, double *stops, int *is_out) {
     const double *times = job->times;
     const int n_times = job->n_times;
@@ -995,8 +1002,8 @@ static int pb_batch_stops(const pb_batch_job *job, const double *p, double *bps,
     while (i < n_times || j < m) {
         double value;
         int out;
-        if (j >= m || (i < n_times && times[i] <= bps[j])) { value = times[i++]; out = 1; }
-        else { value = bps[j++]; out = 0; }
+        if (j >= m || (i < n_times && times[i] <= bps[j])) { value = times[i++]; out = PB_STOP_ROW; }
+        else { value = bps[j++]; out = PB_STOP_BREAK; }
         if (n > 0 && stops[n - 1] == value) { is_out[n - 1] |= out; continue; }
         stops[n] = value;
         is_out[n] = out;
@@ -1061,14 +1068,15 @@ static int pb_batch_run(const pb_batch_job *job, pb_batch_scratch *w, int set, d
     *fail_t = stops[0];
     if (!pb_finite_state(w->x)) { rc = PB_ERR_NONFINITE; goto done; }
     if ((rc = pb_start_events(stops[0], w->x, w->p, w->work, g, &log))) goto done;
-    if ((rc = pb_batch_values(job, w, stops[0], job->y_metrics || (w->is_out[0] && job->y_series),
-                              w->is_out[0] ? job->n_vars : job->n_step_vars))) goto done;
+    const int first_row = w->is_out[0] & PB_STOP_ROW;
+    if ((rc = pb_batch_values(job, w, stops[0], job->y_metrics || (first_row && job->y_series),
+                              first_row ? job->n_vars : job->n_step_vars))) goto done;
     pb_batch_fold(job, w, 0.0, 1);
-    if (w->is_out[0]) pb_batch_row(job, w, set, row++);
+    if (first_row) pb_batch_row(job, w, set, row++);
     for (int sidx = 0; sidx + 1 < n_stops; ++sidx) {
         double ta = stops[sidx], tb = stops[sidx + 1], len = tb - ta;
-        const int is_row = w->is_out[sidx + 1];
-        pb_drop_jacobian(w->s);
+        const int is_row = w->is_out[sidx + 1] & PB_STOP_ROW;
+        if (w->is_out[sidx] & PB_STOP_BREAK) pb_drop_jacobian(w->s);
         double sampled = -HUGE_VAL; /* the time at which w->v was last computed with the outputs a row needs */
         if (len > 0.0) {
             double r = ceil(len / job->dt_max - 1e-9);

@@ -411,7 +411,8 @@ def _one_by_one(system, method, times, dt, prepared: _Prepared, variables: Batch
         stops = np.union1d(times, bps)
         grid, is_row = _every_step(stops, np.isin(stops, times), dt)
         system.reset_work()
-        run = system.integrate_fixed(method, grid, np.ones(len(grid), dtype=np.int32), prepared.x0[i], p, dt)
+        flags = 1 + 2 * np.isin(grid, bps).astype(np.int32)   # every step a row; the held W dropped at breakpoints
+        run = system.integrate_fixed(method, grid, flags, prepared.x0[i], p, dt)
         k = run.n_written
         val = np.hstack([run.out_x[:k], run.out_y[:k]])
         values = [variables.scale[v] * val[:, variables.a[v]] * (val[:, variables.b[v]] if variables.b[v] >= 0 else 1.0)

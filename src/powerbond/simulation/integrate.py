@@ -167,8 +167,8 @@ def integrate(system: CompiledSystem, *, x0, params, t0: float = 0.0, t_end: flo
 
 def _fixed(system, method, times, bps, x0, p, dt, keep, progress=None) -> RawRun:
     stops = np.union1d(times, bps)
-    is_output = np.isin(stops, times)
-    run = system.integrate_fixed(method, stops, is_output, x0, p, dt, keep=keep, progress=progress)
+    flags = np.isin(stops, times).astype(np.int32) | 2 * np.isin(stops, bps).astype(np.int32)
+    run = system.integrate_fixed(method, stops, flags, x0, p, dt, keep=keep, progress=progress)
     k = run.n_written
     log = tuple((float(t), system.event_names[i]) for t, i in zip(run.event_times, run.event_indices))
     return RawRun(t=times[:k], x=run.out_x[:k], y=run.out_y[:k], success=run.status == 0,
