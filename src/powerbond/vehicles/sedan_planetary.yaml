@@ -41,6 +41,6 @@ submodels:
   final_drive:  {file: parts/final_drive_backlash.yaml}
   tyre_left:    {file: parts/tyre_lugre.yaml}
   tyre_right:   {file: parts/tyre_lugre.yaml}
-# ROS2 at 10 ms, the sedan's step (fuel over UDDS 7e-5 from the 5 ms run's); the driveline's 5 Hz
+# ROS2 at 10 ms, the sedan's step (fuel over UDDS 1e-4 from the 5 ms run's); the driveline's 5 Hz
 # oscillation takes 2 ms: at 10 ms ROS2 itself damps it by zeta 0.076 (docs/sedan-planetary.md)
 simulation: {t_end: 30, method: ros2, dt: 0.01, output_dt: 0.1}
