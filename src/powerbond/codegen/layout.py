@@ -14,8 +14,7 @@ reads are captured by value as ``c[j]``.
 
 from __future__ import annotations
 
-import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy
 
@@ -114,7 +113,7 @@ def build_layout(program: Program) -> Layout:
         if b.block.is_linear():
             read = _free(e for row in b.block.jacobian for e in row)
             keys = tuple(sorted(index[s] for s in read)) if all(s in index for s in read) else None
-            blocks[k] = dataclasses.replace(b, cache=offset, keys=keys)
+            blocks[k] = replace(b, cache=offset, keys=keys)
             offset += lu_cache_size(b.size, len(keys or ()))
     return Layout(names, tuple(blocks), offset, block_max, entries)
 
