@@ -4,13 +4,14 @@ Between consecutive stops ``ta < tb``: ``n = ceil(len/dt - 1e-9)`` equal steps; 
 ``a`` to ``b`` the right-hand side sees time clamped to ``[nextafter(a, +inf), nextafter(b, -inf)]``.
 
 * RK4: ``x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4)``;
-* semi-implicit Euler: ``x+ = x + h (I - h J(t, x))^-1 f(t, x)`` (the LU of ``pb_lu``);
+* semi-implicit Euler: ``x+ = x + h (I - h J(t, x))^-1 f(t, x)`` (the LU of ``pb_lu``), a step taken
+  as 2^d equal steps, d the fewest halvings (to six) whose every step has det(I - h J) > 0;
 * ROS2: ``W k1 = f(a, x) + gamma h f_t``, ``W k2 = f(b, x + h k1) - 2 k1 - gamma h f_t``,
   ``x+ = x + h (3/2 k1 + 1/2 k2)``, ``f_t = (f(b, x) - f(a, x)) / h``, ``W = I - gamma h J(a, x)``
   held over steps, ``gamma = 1 + 1/sqrt(2)``; the quadratures by the trapezoid of ``f`` at the
   step's ends; a step taken as 2^d equal steps, d the fewest halvings (to six) whose every step has
-  ``|x+ - (x + h k1)| <= |h k1|/2 + 0.02 max(|x|, scale) + 1e-9`` in each state (``pb_ros2``), the
-  d of a step's first try held over its event location;
+  ``|x+ - (x + h k1)| <= |h k1|/2 + 0.02 max(|x|, scale) + 1e-9`` in each state (``pb_split``), the
+  d of a step's first try held over its event location (both methods);
 * mixed (seed 002): ``(I - h J_SS) k_S = f_S``, ``k_N = f_N``, ``x+ = x + h k``, S the states with
   ``h |J_ii| >= 1/2`` or an exchange ``J_ij J_ji < 0`` with ``h^2 |J_ij J_ji| >= 1/400``
   (docs/conventions.md §8).
@@ -98,21 +99,8 @@ def _step(mod, method, ta, tb, x, p, work, held):
         if s:
             return s, x
         xn = [xi + (h / 6.0) * (a + 2.0 * b + 2.0 * c + d) for xi, a, b, c, d in zip(x, k1, k2, k3, k4)]
-    elif method == 1:
-        f, s = mod.rhs_list(lo, x, p, work)
-        if s:
-            return s, x
-        J, s = mod.jac_array(lo, x, p, work)
-        if s:
-            return s, x
-        n = mod.nxf  # the quadratures after them take z = f (as pb_step)
-        A, piv = _w_lu(J, n, h)
-        if piv is None:
-            return ERR_SINGULAR, x
-        z = _lu_solve(A, piv, [float(v) for v in f[:n]]) + [float(v) for v in f[n:]]
-        xn = [xi + h * zi for xi, zi in zip(x, z)]
-    elif method == 2:
-        return _ros2(mod, ta, tb, x, p, work, held)
+    elif method in (1, 2):
+        return _split(mod, method, ta, tb, x, p, work, held)
     elif method == 3:
         f, s = mod.rhs_list(lo, x, p, work)
         if s:
@@ -140,10 +128,12 @@ def _step(mod, method, ta, tb, x, p, work, held):
     return 0, xn
 
 
-def _ros2(mod, ta, tb, x, p, work, held):
-    """One ROS2 step as 2^d equal steps (``pb_ros2``): d is ``held.forced`` (>= 0) or the fewest halvings,
-    to :data:`ROS2_SPLITS`, whose every step passes the split test (:func:`_ros2_once`); split steps
-    hold no LU from before and leave none. ``(status, new_x)``."""
+def _split(mod, method, ta, tb, x, p, work, held):
+    """One ROS2 (method 2) or semi-implicit Euler (1) step as 2^d equal steps (``pb_split``): d is
+    ``held.forced`` (>= 0) or the fewest halvings, to :data:`ROS2_SPLITS`, whose every step passes the
+    method's split test (:func:`_ros2_once`, :func:`_euler_si_once`); split steps hold no LU from
+    before and leave none. ``(status, new_x)``."""
+    once = _ros2_once if method == 2 else _euler_si_once
     forced = held.forced
     d = forced if forced >= 0 else 0
     while True:
@@ -154,7 +144,7 @@ def _ros2(mod, ta, tb, x, p, work, held):
         for j in range(n):
             a = ta + (tb - ta) * (j / n)
             b = tb if j + 1 == n else ta + (tb - ta) * ((j + 1) / n)
-            rc, xm, smooth = _ros2_once(mod, a, b, xm, p, work, held)
+            rc, xm, smooth = once(mod, a, b, xm, p, work, held)
             final = forced >= 0 or d >= ROS2_SPLITS
             if rc == ERR_NONFINITE and not final:  # a blown-up try is split too
                 smooth = False
@@ -172,6 +162,39 @@ def _ros2(mod, ta, tb, x, p, work, held):
         held.drop()
     held.used = d
     return 0, xm
+
+
+def _lu_negative(A, piv) -> bool:
+    """Whether the determinant of the LU's matrix is negative (``pb_lu_negative``)."""
+    negative = False
+    for k, row in enumerate(A):
+        negative ^= (row[k] < 0.0) ^ (piv[k] != k)
+    return negative
+
+
+def _euler_si_once(mod, ta, tb, x, p, work, held):
+    """One plain semi-implicit Euler step, ``x+ = x + h (I - h J)^-1 f(ta, x)`` over the states (the
+    quadratures after them take f): ``(status, new_x, smooth)``, smooth whether det(I - h J) > 0
+    (``pb_euler_si_once``)."""
+    h = tb - ta
+    lo, hi = math.nextafter(ta, math.inf), math.nextafter(tb, -math.inf)
+    if lo > hi:
+        lo = 0.5 * (ta + tb)
+    f, s = mod.rhs_list(lo, x, p, work)
+    if s:
+        return s, x, True
+    J, s = mod.jac_array(lo, x, p, work)
+    if s:
+        return s, x, True
+    n = mod.nxf
+    A, piv = _w_lu(J, n, h)
+    if piv is None:
+        return ERR_SINGULAR, x, True
+    z = _lu_solve(A, piv, [float(v) for v in f[:n]]) + [float(v) for v in f[n:]]
+    xn = [xi + h * zi for xi, zi in zip(x, z)]
+    if not _finite(xn):
+        return ERR_NONFINITE, x, True
+    return 0, xn, not _lu_negative(A, piv)
 
 
 def _ros2_once(mod, ta, tb, x, p, work, held):

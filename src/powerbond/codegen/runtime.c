@@ -377,8 +377,8 @@ static int pb_jacobian_fd(double t, const double *x, const double *p, double *J,
  * s[PB_SCRATCH_HELD + 1] the steps it has served. */
 #define PB_ROS2_REUSE 4
 #define PB_SCRATCH_HELD (6 * PB_NX + PB_NX * PB_NX)
-/* s[PB_SCRATCH_SPLIT]: the halvings a ROS2 step must take (-1: as its split test finds, pb_ros2),
- * s[PB_SCRATCH_SPLIT + 1] the halvings the last step took; s[PB_SCRATCH_SCALE + i]: the largest
+/* s[PB_SCRATCH_SPLIT]: the halvings a ROS2 or semi-implicit Euler step must take (-1: as its split
+ * test finds, pb_split), s[PB_SCRATCH_SPLIT + 1] the halvings the last step took; s[PB_SCRATCH_SCALE + i]: the largest
  * |x_i| of the run's accepted steps so far (the split test's scale, pb_rescale) */
 #define PB_SCRATCH_SPLIT (PB_SCRATCH_HELD + 2)
 #define PB_SCRATCH_SCALE (PB_SCRATCH_SPLIT + 2)
@@ -418,12 +418,16 @@ static int pb_finite_state(const double *x) {
     return 1;
 }
 
-/* One ROS2 step from ta to tb (pb_step's method 2) as 2^d equal steps, d the halvings: those
- * s[PB_SCRATCH_SPLIT] forces, or else the fewest (to PB_ROS2_SPLITS) whose every step passes the
- * split test, |x+ - (x + h k1)| <= |h k1| / 2 + rtol max(|x|, scale) + atol in each state (its
- * second-order correction within half its first-order change and a share of its scale, pb_rescale;
- * docs/conventions.md §8): a step that fails it had a W that missed a nonlinearity inside it (a
- * manifold filling from choked flow to ambient within one step at a wide-open-throttle tip-in).
+/* One ROS2 or semi-implicit Euler step from ta to tb (pb_step's methods 2 and 1) as 2^d equal steps,
+ * d the halvings: those s[PB_SCRATCH_SPLIT] forces, or else the fewest (to PB_ROS2_SPLITS) whose
+ * every step passes the method's split test (docs/conventions.md §8).
+ * ROS2: |x+ - (x + h k1)| <= |h k1| / 2 + rtol max(|x|, scale) + atol in each state (its
+ * second-order correction within half its first-order change and a share of its scale, pb_rescale):
+ * a step that fails it had a W that missed a nonlinearity inside it (a manifold filling from choked
+ * flow to ambient within one step at a wide-open-throttle tip-in).
+ * Semi-implicit Euler: det(I - h J) > 0; below zero a real mode grows faster than 1/h (a clutch
+ * engaging on its Stribeck curve) and (I - h J)^-1 turns its sign: the step throws the state the
+ * wrong way.
  * pb_advance forces the halvings of a step's first try on its event location's trial steps and on
  * the step to the crossing, so that the state is a continuous function of the step's end there.
  * Split steps hold no LU from before and leave none. x is overwritten only on success. */
@@ -431,7 +435,9 @@ static int pb_finite_state(const double *x) {
 #define PB_ROS2_SPLIT_RTOL 0.02
 #define PB_ROS2_SPLIT_ATOL 1e-9
 static int pb_ros2_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv, int *smooth);
-static int pb_ros2(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
+static int pb_euler_si_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv,
+                            int *smooth);
+static int pb_split(int method, double ta, double tb, double *x, const double *p, double *work, double *s, int *piv) {
     const int forced = (int)s[PB_SCRATCH_SPLIT];
     double xm[PB_NXA];
     int d = forced >= 0 ? forced : 0, rc;
@@ -442,7 +448,8 @@ static int pb_ros2(double ta, double tb, double *x, const double *p, double *wor
         if (d > 0) pb_drop_jacobian(s);
         for (int j = 0; j < n && smooth; ++j) {
             double a = ta + (tb - ta) * ((double)j / (double)n), b = j + 1 == n ? tb : ta + (tb - ta) * ((double)(j + 1) / (double)n);
-            rc = pb_ros2_once(a, b, xm, p, work, s, piv, &smooth);
+            rc = method == 2 ? pb_ros2_once(a, b, xm, p, work, s, piv, &smooth)
+                             : pb_euler_si_once(a, b, xm, p, work, s, piv, &smooth);
             const int final = forced >= 0 || d >= PB_ROS2_SPLITS;
             if (rc == PB_ERR_NONFINITE && !final) { smooth = 0; continue; }  /* a blown-up try is split too */
             if (rc) return rc;
@@ -457,7 +464,34 @@ static int pb_ros2(double ta, double tb, double *x, const double *p, double *wor
     return 0;
 }
 
-/* One plain ROS2 step (pb_ros2); *smooth: whether it passes the split test. */
+/* Whether det of the LU's matrix (pb_lu's row swaps in piv) is negative. */
+static int pb_lu_negative(int n, const double *LU, const int *piv) {
+    int negative = 0;
+    for (int k = 0; k < n; ++k) negative ^= (LU[k * n + k] < 0.0) ^ (piv[k] != k);
+    return negative;
+}
+
+/* One plain semi-implicit Euler step (pb_split): (I - h J) k = f over the states but the quadratures
+ * (pb_w_lu), which take k = f(x) (forward Euler: an activity never falls); *smooth: det(I - h J) > 0. */
+static int pb_euler_si_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv,
+                            int *smooth) {
+    const double h = tb - ta;
+    double lo = nextafter(ta, HUGE_VAL), hi = nextafter(tb, -HUGE_VAL);
+    if (lo > hi) lo = 0.5 * (ta + tb);
+    double *k1 = s, *xn = s + 5 * PB_NX, *A = s + 6 * PB_NX;
+    int rc;
+    if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
+    if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
+    if ((rc = pb_w_lu(h, A, piv))) return rc;
+    *smooth = !pb_lu_negative(PB_NXF, A, piv);
+    pb_lu_solve(PB_NXF, A, piv, k1);
+    for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
+    if (!pb_finite_state(xn)) return PB_ERR_NONFINITE;
+    for (int i = 0; i < PB_NX; ++i) x[i] = xn[i];
+    return 0;
+}
+
+/* One plain ROS2 step (pb_split); *smooth: whether it passes the split test. */
 static int pb_ros2_once(double ta, double tb, double *x, const double *p, double *work, double *s, int *piv, int *smooth) {
     double h = tb - ta;
     double lo = nextafter(ta, HUGE_VAL), hi = nextafter(tb, -HUGE_VAL);
@@ -530,17 +564,8 @@ static int pb_step(int method, double ta, double tb, double *restrict x, const d
         for (int i = 0; i < PB_NXF; ++i) xt[i] = x[i] + h * k3[i];
         if ((rc = pb_rhs_impl(hi, xt, p, k4, work))) return rc;
         for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    } else if (method == 1) {
-        /* (I - h J) k = f over the states but the quadratures (pb_w_lu); the quadratures take
-         * k = f(x) (forward Euler: an activity never falls) */
-        double *A = s + 6 * PB_NX;
-        if ((rc = pb_rhs_impl(lo, x, p, k1, work))) return rc;
-        if ((rc = pb_jacobian_impl(lo, x, p, A, work))) return rc;
-        if ((rc = pb_w_lu(h, A, piv))) return rc;
-        pb_lu_solve(PB_NXF, A, piv, k1);
-        for (int i = 0; i < PB_NX; ++i) xn[i] = x[i] + h * k1[i];
-    } else if (method == 2) {
-        return pb_ros2(ta, tb, x, p, work, s, piv);
+    } else if (method == 1 || method == 2) {
+        return pb_split(method, ta, tb, x, p, work, s, piv);
     } else if (method == 3) {
         /* mixed Euler (seed 002): the stiff states S semi-implicit, the rest explicit,
          *   (I - h J_SS) k_S = f_S(ta, x),  k_N = f_N(ta, x),  x+ = x + h k;
@@ -686,7 +711,7 @@ static int pb_advance(int method, double ta, double tb, double *x, double *p, do
         s[PB_SCRATCH_SPLIT] = -1.0;
         if ((rc = pb_step_from(method, a, b, xa, x, p, work, s, piv, gb))) return rc;
         /* ROS2: the halvings this try took serve the re-step, the trial steps and the step to the
-         * crossing (pb_ros2: the state a continuous function of the step's end) */
+         * crossing (pb_split: the state a continuous function of the step's end) */
         s[PB_SCRATCH_SPLIT] = s[PB_SCRATCH_SPLIT + 1];
         int any = 0;
         for (int k = 0; k < PB_NEVENT && !any; ++k) any = pb_armed(k, g, gb);
