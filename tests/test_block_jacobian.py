@@ -11,6 +11,7 @@ from scipy.optimize import brentq
 
 import powerbond
 from powerbond.codegen import compile_program
+from powerbond.codegen.layout import build_layout
 from powerbond.equations.jacobian import forward_jacobian
 from powerbond.equations.program import Assign, BlockSensitivity, ImplicitBlock, Program
 
@@ -82,8 +83,9 @@ def two_block_program() -> Program:
     """Two linear blocks, k u1 + u2 = x, u1 - u2 = y (J = [[k, 1], [1, -1]]: a parameter alone) and
     x w1 + w2 = 1, w1 - w2 = y (J = [[x, 1], [1, -1]]: a state), x' = u1 + w1, y' = u2 + w2: with the
     LU a linear block keeps (runtime.c pb_newton_linear: a key, k, and a Jacobian compared bit for
-    bit, x) the solutions follow k and x, and each block's kept LU and warm start stay its own. (A
-    stale LU would not show in the numbers: the linear Newton's check hands it to the damped Newton.)"""
+    bit, x) the solutions follow k and x, and each block's kept LU and warm start stay its own. A stale
+    LU would not show in the numbers (the linear Newton's check hands it to the damped Newton), so the
+    compiled backend's kept Jacobians and key are read back from its work buffer too."""
     t, x, y, k, u1, u2, w1, w2 = sp.symbols("t x y k u1 u2 w1 w2", real=True)
     one = sp.Integer(1)
     keyed = ImplicitBlock(unknowns=(u1, u2), inner=(), residuals=(k * u1 + u2 - x, u1 - u2 - y),
@@ -106,3 +108,10 @@ def test_a_linear_blocks_kept_lu_follows_its_parameters_and_states(cache, backen
         u = np.linalg.solve([[k, 1.0], [1.0, -1.0]], [x, y])
         w = np.linalg.solve([[x, 1.0], [1.0, -1.0]], [1.0, y])
         np.testing.assert_allclose(system.rhs(0.0, [x, y], [k]), u + w, rtol=1e-13)
+        if backend == "c":  # layout.py: flag, the Jacobian factored, its LU, pivots, keys
+            keyed, compared = build_layout(two_block_program()).blocks
+            work = system._work
+            assert keyed.keys == (0,) and compared.keys is None
+            assert list(work[keyed.cache:keyed.cache + 5]) == [1.0, k, 1.0, 1.0, -1.0]
+            assert work[keyed.cache + 1 + 8 + 2] == k
+            assert list(work[compared.cache:compared.cache + 5]) == [1.0, x, 1.0, 1.0, -1.0]

@@ -383,7 +383,8 @@ class _Events:
                 g[:] = gb
                 if method == 2:
                     self.held.rescale(x)
-                piece += 1 if pieces else 0
+                if pieces:
+                    piece += 1
                 a = b
                 continue
             if pieces == 0 and self.held.used > 0:  # a split step crossed: its pieces
